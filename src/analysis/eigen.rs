@@ -240,3 +240,33 @@ pub fn residual(a: &DMatrix<f64>, pair: &Eigenpair) -> f64 {
     }
     r2.sqrt() / (an * vn)
 }
+
+/// The eigenpairs of `a` after removing its *frozen* states — those whose row of `a` is
+/// exactly zero (their rate never changes, e.g. the lag state of a tyre without relaxation
+/// length). Each frozen state only adds an eigenvalue 0 (expand det(λI − A) along its row),
+/// and every other eigenvector has a zero there, so the pairs returned are those of the
+/// remaining matrix with the eigenvectors padded back to full length. Also returns the
+/// indices of the frozen states.
+pub fn eigen_without_frozen(a: &DMatrix<f64>) -> Result<(Vec<Eigenpair>, Vec<usize>), EigenError> {
+    check(a)?;
+    let n = a.nrows();
+    let frozen: Vec<usize> = (0..n)
+        .filter(|&i| a.row(i).iter().all(|x| *x == 0.0))
+        .collect();
+    if frozen.is_empty() {
+        return Ok((eigen(a)?, frozen));
+    }
+    let kept: Vec<usize> = (0..n).filter(|i| !frozen.contains(i)).collect();
+    let sub = DMatrix::from_fn(kept.len(), kept.len(), |i, j| a[(kept[i], kept[j])]);
+    let pairs = eigen(&sub)?
+        .into_iter()
+        .map(|p| {
+            let mut v = DVector::zeros(n);
+            for (k, &i) in kept.iter().enumerate() {
+                v[i] = p.vector[k];
+            }
+            Eigenpair { vector: v, ..p }
+        })
+        .collect();
+    Ok((pairs, frozen))
+}

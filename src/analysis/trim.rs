@@ -330,6 +330,61 @@ pub fn straight_trim(model: &MotorcycleModel, speed: f64) -> Result<StraightTrim
     straight_trim_with(model, speed, &TrimOptions::default())
 }
 
+/// The straight-running trim of `model` at `speed` (m/s), Newton started from the trim `near`
+/// at a nearby speed (its wheel spins scaled to the new speed): the step of a speed sweep. When
+/// that does not converge, the full continuation of [`straight_trim_with`] is run instead, so
+/// the result does not depend on the start beyond the tolerance.
+pub fn straight_trim_near(
+    model: &MotorcycleModel,
+    speed: f64,
+    near: &StraightTrim,
+    opts: &TrimOptions,
+) -> Result<StraightTrim, TrimError> {
+    if !(speed.is_finite() && speed > 0.0) {
+        return Err(TrimError::InvalidSpeed(speed));
+    }
+    let mut solver = Solver::new(model);
+    let x = &near.state;
+    let ratio = speed / near.speed;
+    let p = [
+        x[reduced::Z],
+        x[reduced::PITCH],
+        x[reduced::FORK],
+        x[reduced::SWINGARM],
+        x[reduced::FRONT_SPIN_RATE] * ratio,
+        x[reduced::REAR_SPIN_RATE] * ratio,
+        x[reduced::FRONT_KAPPA],
+        x[reduced::REAR_KAPPA],
+        near.drive_torque,
+    ];
+    solver.scale_spins(speed);
+    match solver.solve(&p, speed, opts) {
+        Ok((sol, its)) => finish(&mut solver, &sol, speed, its, 1),
+        Err(_) => straight_trim_with(model, speed, opts),
+    }
+}
+
+impl<'a> Solver<'a> {
+    fn new(model: &'a MotorcycleModel) -> Self {
+        Solver {
+            model,
+            ws: ModelWorkspace::new(model),
+            x: vec![0.0; reduced::N],
+            xdot: vec![0.0; reduced::N],
+            scale: [0.01, 0.01, 0.01, 0.01, 1.0, 1.0, 0.01, 0.01, 10.0],
+        }
+    }
+
+    /// Scales of the spin-rate unknowns at `speed`: the rolling spin V / r (at least 1 rad/s).
+    fn scale_spins(&mut self, speed: f64) {
+        let r_front = self.model.front_tyre.torus.unloaded_radius;
+        let r_rear = self.model.rear_tyre.torus.unloaded_radius;
+        let s = (speed / r_front.min(r_rear)).max(1.0);
+        self.scale[4] = s;
+        self.scale[5] = s;
+    }
+}
+
 /// The straight-running trim of `model` at `speed` (m/s).
 pub fn straight_trim_with(
     model: &MotorcycleModel,
@@ -341,14 +396,7 @@ pub fn straight_trim_with(
     }
     let r_front = model.front_tyre.torus.unloaded_radius;
     let r_rear = model.rear_tyre.torus.unloaded_radius;
-    let mut solver = Solver {
-        model,
-        ws: ModelWorkspace::new(model),
-        x: vec![0.0; reduced::N],
-        xdot: vec![0.0; reduced::N],
-        scale: [0.01, 0.01, 0.01, 0.01, 1.0, 1.0, 0.01, 0.01, 10.0],
-    };
-    let spin_scale = |v: f64| (v / r_front.min(r_rear)).max(1.0);
+    let mut solver = Solver::new(model);
     let mut v_now = opts.start_speed.min(speed);
     // Start: the design position lowered onto the static tyre deflections.
     let loads = model.spec.static_loads();
@@ -373,8 +421,7 @@ pub fn straight_trim_with(
     let mut iterations = 0;
     let mut last_good = p;
     loop {
-        solver.scale[4] = spin_scale(v_now);
-        solver.scale[5] = spin_scale(v_now);
+        solver.scale_spins(v_now);
         match solver.solve(&p, v_now, opts) {
             Ok((sol, its)) => {
                 p = sol;

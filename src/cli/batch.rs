@@ -14,6 +14,7 @@ use anyhow::{anyhow, bail, Context};
 use rayon::prelude::*;
 use wobble::tyre::{SlipInput, TyreOutput};
 
+use super::files::write_replacing;
 use super::tyre_cmd::Evaluator;
 
 /// What a batch run did.
@@ -34,14 +35,7 @@ const CHUNK: usize = 4096;
 pub fn run(tyre: &Evaluator, points: &Path, out: &Path) -> anyhow::Result<Summary> {
     let start = Instant::now();
     let table = read_points(points)?;
-    let tmp = temporary_beside(out);
-    let result = write_results(tyre, &table, &tmp);
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e);
-    }
-    std::fs::rename(&tmp, out)
-        .with_context(|| format!("{}: cannot move output into place", out.display()))?;
+    write_replacing(out, |tmp| write_results(tyre, &table, tmp))?;
     Ok(Summary {
         points: table.inputs.len(),
         seconds: start.elapsed().as_secs_f64(),
@@ -215,13 +209,4 @@ fn format_chunk(
         text.push('\n');
     }
     Ok(text)
-}
-
-fn temporary_beside(out: &Path) -> PathBuf {
-    let mut name = out
-        .file_name()
-        .map(|n| n.to_os_string())
-        .unwrap_or_default();
-    name.push(format!(".tmp{}", std::process::id()));
-    out.with_file_name(name)
 }

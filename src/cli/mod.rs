@@ -1,9 +1,13 @@
 //! Subcommands of the `wobble` binary.
 
 mod batch;
+mod files;
+mod modes_cmd;
 mod output;
+mod sweep_cmd;
 mod trim_cmd;
 mod tyre_cmd;
+mod vehicle_analysis;
 
 use clap::{Parser, Subcommand};
 
@@ -56,6 +60,10 @@ enum Command {
     Tyre(tyre_cmd::TyreArgs),
     /// Straight-running trim of a motorcycle at one speed: loads, sag, pitch, drive torque.
     Trim(trim_cmd::TrimArgs),
+    /// Eigenvalues of straight running at one speed, with mode names and shapes.
+    Modes(modes_cmd::ModesArgs),
+    /// Eigenvalues over a range of speeds: named, tracked modes, critical speeds, CSV, plots.
+    Sweep(sweep_cmd::SweepArgs),
 }
 
 /// Runs the parsed command line.
@@ -63,5 +71,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
         Command::Tyre(args) => tyre_cmd::run(args),
         Command::Trim(args) => trim_cmd::run(args),
+        Command::Modes(args) => modes_cmd::run(args),
+        Command::Sweep(args) => sweep_cmd::run(args),
     }
 }

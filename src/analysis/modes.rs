@@ -1,0 +1,378 @@
+//! Mode names from mode shapes: which physical motion an eigenpair is.
+//!
+//! An eigenvector of a state matrix mixes units (rad, m, rad/s, m/s, slips), so it is first
+//! turned into a [`ModeShape`]: the complex amplitude of each physical [`Coordinate`] in
+//! comparable, dimensionless units — angles in rad, slips as they are (tan α′ and κ′ are slip
+//! angles and ratios), lengths divided by the wheelbase, wheel spin angles times the wheel
+//! radius over the wheelbase. Ignorable coordinates that are not states (yaw, lateral and
+//! forward displacement, spin angles) come from their rates divided by λ. A model supplies the
+//! conversion ([`crate::analysis::sweep::SpeedModel`]); [`classify`] then names the shape.
+//!
+//! # Rules
+//!
+//! With |·| the amplitude of a coordinate, *frame* = max(|roll|, |yaw|):
+//! - |λ| below 1e-6 1/s: `other` (a neutral motion such as the speed mode).
+//! - Out-of-plane when the lateral coordinates (roll, yaw, steer, lateral, front and rear
+//!   tan α′) carry at least half of the squared amplitude, otherwise in-plane.
+//! - Out-of-plane, oscillatory: `wobble` when steer ≥ 3·frame and steer ≥ rear tan α′ (the
+//!   front assembly oscillates, the frame hardly follows); `rear-wobble` when rear tan α′ ≥
+//!   steer and ≥ frame (the rear tyre's lag drives a yaw–lateral oscillation of the frame);
+//!   otherwise `weave` (roll, yaw and steer together).
+//! - Out-of-plane, real: `tyre-lag` when a tan α′ dominates; `castor` when steer ≥ 3·frame;
+//!   otherwise `capsize`.
+//! - In-plane: `tyre-lag` when a longitudinal lag κ′ or a wheel spin dominates the body motion;
+//!   `front-hop` / `rear-hop` when a wheel moves more than the frame above it (tyre deflection
+//!   rather than suspension travel); otherwise `bounce` when the frame above both axles moves in
+//!   phase (Re(w_f·w̄_r) ≥ 0), `pitch` when in anti-phase.
+//!
+//! Each name comes with a confidence in [0, 1] (the share of the squared amplitude in the
+//! coordinates that decided it), used to settle which of two candidates keeps a name that
+//! only one mode may have (see [`ModeName::is_unique`]). Names along a speed sweep are then
+//! settled per tracked branch (see [`crate::analysis::sweep`]).
+
+use super::eigen::Complex64;
+
+/// The names a mode can have.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ModeName {
+    /// Low-frequency roll–yaw–steer oscillation.
+    Weave,
+    /// Front-assembly steer oscillation.
+    Wobble,
+    /// Rear-frame yaw–lateral oscillation driven by the rear tyre's lag.
+    RearWobble,
+    /// Real, roll/yaw: the slow fall over (or recovery) of the whole machine.
+    Capsize,
+    /// Real, steer: the fast self-alignment of the front assembly.
+    Castor,
+    /// In-plane, the frame above both axles moving in phase.
+    Bounce,
+    /// In-plane, the frame above the axles moving in anti-phase.
+    Pitch,
+    /// Front wheel moving on its tyre more than the frame above it.
+    FrontHop,
+    /// Rear wheel likewise.
+    RearHop,
+    /// Dominated by a tyre's slip lag or a wheel's spin against its slip.
+    TyreLag,
+    /// Anything else (the neutral speed mode, unclear shapes).
+    Other,
+}
+
+impl ModeName {
+    /// Every name, in the order used for tables and legends.
+    pub const ALL: [ModeName; 11] = [
+        ModeName::Weave,
+        ModeName::Wobble,
+        ModeName::RearWobble,
+        ModeName::Capsize,
+        ModeName::Castor,
+        ModeName::Bounce,
+        ModeName::Pitch,
+        ModeName::FrontHop,
+        ModeName::RearHop,
+        ModeName::TyreLag,
+        ModeName::Other,
+    ];
+
+    /// The name as printed (`rear-wobble`, `tyre-lag`, …).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ModeName::Weave => "weave",
+            ModeName::Wobble => "wobble",
+            ModeName::RearWobble => "rear-wobble",
+            ModeName::Capsize => "capsize",
+            ModeName::Castor => "castor",
+            ModeName::Bounce => "bounce",
+            ModeName::Pitch => "pitch",
+            ModeName::FrontHop => "front-hop",
+            ModeName::RearHop => "rear-hop",
+            ModeName::TyreLag => "tyre-lag",
+            ModeName::Other => "other",
+        }
+    }
+
+    /// True for names at most one mode may carry at a speed. Castor is not unique: a machine
+    /// can have two real steer roots (they merge into the wobble pair as the speed rises).
+    pub fn is_unique(self) -> bool {
+        !matches!(self, ModeName::Castor | ModeName::TyreLag | ModeName::Other)
+    }
+
+    /// The coordinate that mode-shape phases are given relative to.
+    pub fn reference(self) -> Coordinate {
+        match self {
+            ModeName::Wobble | ModeName::Castor => Coordinate::Steer,
+            ModeName::Weave | ModeName::Capsize | ModeName::RearWobble => Coordinate::Roll,
+            ModeName::Bounce => Coordinate::RearSprung,
+            ModeName::Pitch => Coordinate::Pitch,
+            ModeName::FrontHop => Coordinate::FrontWheel,
+            ModeName::RearHop => Coordinate::RearWheel,
+            ModeName::TyreLag | ModeName::Other => Coordinate::Roll,
+        }
+    }
+}
+
+impl std::fmt::Display for ModeName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// A physical coordinate of a mode shape (all dimensionless, see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Coordinate {
+    /// Roll angle of the rear frame (rad).
+    Roll,
+    /// Yaw angle (rad).
+    Yaw,
+    /// Steer angle (rad).
+    Steer,
+    /// Lateral displacement of the rear-frame origin / wheelbase.
+    Lateral,
+    /// Front lagged tan α′.
+    FrontSlipLag,
+    /// Rear lagged tan α′.
+    RearSlipLag,
+    /// Pitch angle (rad).
+    Pitch,
+    /// Vertical displacement of the rear frame above the front axle / wheelbase.
+    FrontSprung,
+    /// Vertical displacement of the rear frame above the rear axle / wheelbase.
+    RearSprung,
+    /// Vertical displacement of the front wheel centre / wheelbase.
+    FrontWheel,
+    /// Vertical displacement of the rear wheel centre / wheelbase.
+    RearWheel,
+    /// Front lagged κ′.
+    FrontSpinLag,
+    /// Rear lagged κ′.
+    RearSpinLag,
+    /// Front wheel spin angle relative to its carrier × radius / wheelbase.
+    FrontSpin,
+    /// Rear wheel spin angle × radius / wheelbase.
+    RearSpin,
+    /// Forward displacement / wheelbase.
+    Forward,
+}
+
+impl Coordinate {
+    /// Every coordinate, in the order of a shape vector.
+    pub const ALL: [Coordinate; 16] = [
+        Coordinate::Roll,
+        Coordinate::Yaw,
+        Coordinate::Steer,
+        Coordinate::Lateral,
+        Coordinate::FrontSlipLag,
+        Coordinate::RearSlipLag,
+        Coordinate::Pitch,
+        Coordinate::FrontSprung,
+        Coordinate::RearSprung,
+        Coordinate::FrontWheel,
+        Coordinate::RearWheel,
+        Coordinate::FrontSpinLag,
+        Coordinate::RearSpinLag,
+        Coordinate::FrontSpin,
+        Coordinate::RearSpin,
+        Coordinate::Forward,
+    ];
+
+    /// Name as printed.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Coordinate::Roll => "roll",
+            Coordinate::Yaw => "yaw",
+            Coordinate::Steer => "steer",
+            Coordinate::Lateral => "lateral",
+            Coordinate::FrontSlipLag => "front_tan_alpha_lag",
+            Coordinate::RearSlipLag => "rear_tan_alpha_lag",
+            Coordinate::Pitch => "pitch",
+            Coordinate::FrontSprung => "frame_above_front_axle",
+            Coordinate::RearSprung => "frame_above_rear_axle",
+            Coordinate::FrontWheel => "front_wheel_vertical",
+            Coordinate::RearWheel => "rear_wheel_vertical",
+            Coordinate::FrontSpinLag => "front_kappa_lag",
+            Coordinate::RearSpinLag => "rear_kappa_lag",
+            Coordinate::FrontSpin => "front_spin",
+            Coordinate::RearSpin => "rear_spin",
+            Coordinate::Forward => "forward",
+        }
+    }
+
+    /// True for the out-of-plane (lateral) coordinates.
+    pub fn is_lateral(self) -> bool {
+        matches!(
+            self,
+            Coordinate::Roll
+                | Coordinate::Yaw
+                | Coordinate::Steer
+                | Coordinate::Lateral
+                | Coordinate::FrontSlipLag
+                | Coordinate::RearSlipLag
+        )
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// The amplitudes of every [`Coordinate`] in one mode (zero where a model lacks one).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeShape {
+    amplitudes: [Complex64; 16],
+}
+
+impl Default for ModeShape {
+    fn default() -> Self {
+        ModeShape {
+            amplitudes: [Complex64::new(0.0, 0.0); 16],
+        }
+    }
+}
+
+impl ModeShape {
+    /// Sets the amplitude of `c`.
+    pub fn set(&mut self, c: Coordinate, value: Complex64) {
+        self.amplitudes[c.index()] = value;
+    }
+
+    /// The amplitude of `c`.
+    pub fn get(&self, c: Coordinate) -> Complex64 {
+        self.amplitudes[c.index()]
+    }
+
+    /// |amplitude| of `c`.
+    pub fn magnitude(&self, c: Coordinate) -> f64 {
+        self.get(c).norm()
+    }
+
+    /// Σ |amplitude|² over the coordinates `pick` selects.
+    fn energy(&self, pick: impl Fn(Coordinate) -> bool) -> f64 {
+        Coordinate::ALL
+            .iter()
+            .filter(|c| pick(**c))
+            .map(|c| self.get(*c).norm_sqr())
+            .sum()
+    }
+
+    /// Modal assurance criterion |aᴴb|² / (|a|²|b|²) in [0, 1] (1: the same shape).
+    pub fn mac(&self, other: &ModeShape) -> f64 {
+        let mut dot = Complex64::new(0.0, 0.0);
+        for (a, b) in self.amplitudes.iter().zip(&other.amplitudes) {
+            dot += a.conj() * b;
+        }
+        let (na, nb) = (self.energy(|_| true), other.energy(|_| true));
+        if na > 0.0 && nb > 0.0 {
+            dot.norm_sqr() / (na * nb)
+        } else {
+            0.0
+        }
+    }
+
+    /// The coordinates whose magnitude is at least `fraction` of the largest, largest first,
+    /// each relative to `reference` (magnitude ratio, phase in degrees); relative to the
+    /// largest coordinate when the reference moves less than a fifth of it.
+    pub fn dominant(&self, reference: Coordinate, fraction: f64) -> Vec<(Coordinate, f64, f64)> {
+        let largest = Coordinate::ALL
+            .iter()
+            .copied()
+            .max_by(|a, b| self.magnitude(*a).total_cmp(&self.magnitude(*b)))
+            .unwrap_or(Coordinate::Roll);
+        let max = self.magnitude(largest);
+        if max == 0.0 {
+            return Vec::new();
+        }
+        let reference = if self.magnitude(reference) >= 0.2 * max {
+            reference
+        } else {
+            largest
+        };
+        let r = self.get(reference);
+        let mut out: Vec<(Coordinate, f64, f64)> = Coordinate::ALL
+            .iter()
+            .filter(|c| self.magnitude(**c) >= fraction * max)
+            .map(|c| {
+                let ratio = self.get(*c) / r;
+                (*c, ratio.norm(), ratio.arg().to_degrees())
+            })
+            .collect();
+        out.sort_by(|a, b| b.1.total_cmp(&a.1));
+        out
+    }
+}
+
+/// Smallest |λ| (1/s) of a mode that is named; below it the mode is `other` (neutral).
+pub const NEUTRAL: f64 = 1e-6;
+
+/// Steer-to-frame amplitude ratio above which a steer mode is `wobble` or `castor`.
+pub const STEER_DOMINANCE: f64 = 3.0;
+
+/// The name of the mode with eigenvalue `value` and shape `shape`, with its confidence in
+/// [0, 1] (see the module docs for the rules).
+pub fn classify(value: Complex64, shape: &ModeShape) -> (ModeName, f64) {
+    use Coordinate as C;
+    let total = shape.energy(|_| true);
+    if value.norm() < NEUTRAL || total == 0.0 {
+        return (ModeName::Other, 1.0);
+    }
+    let share = |coords: &[Coordinate]| {
+        coords.iter().map(|c| shape.get(*c).norm_sqr()).sum::<f64>() / total
+    };
+    let a = |c: Coordinate| shape.magnitude(c);
+    let oscillatory = value.im.abs() > 1e-9 * value.norm();
+    let lateral = shape.energy(Coordinate::is_lateral);
+    if lateral >= 0.5 * total {
+        let frame = a(C::Roll).max(a(C::Yaw));
+        let steer = a(C::Steer);
+        let rear_lag = a(C::RearSlipLag);
+        let lag = a(C::FrontSlipLag).max(rear_lag);
+        if oscillatory {
+            if steer >= STEER_DOMINANCE * frame && steer >= rear_lag {
+                (ModeName::Wobble, share(&[C::Steer, C::FrontSlipLag]))
+            } else if rear_lag >= steer && rear_lag >= frame {
+                (
+                    ModeName::RearWobble,
+                    share(&[C::RearSlipLag, C::Yaw, C::Lateral]),
+                )
+            } else {
+                (ModeName::Weave, share(&[C::Roll, C::Yaw, C::Steer]))
+            }
+        } else if lag >= frame.max(steer) {
+            (ModeName::TyreLag, share(&[C::FrontSlipLag, C::RearSlipLag]))
+        } else if steer >= STEER_DOMINANCE * frame {
+            (ModeName::Castor, share(&[C::Steer]))
+        } else {
+            (ModeName::Capsize, share(&[C::Roll, C::Yaw]))
+        }
+    } else {
+        let slip = [C::FrontSpinLag, C::RearSpinLag, C::FrontSpin, C::RearSpin];
+        let body = [
+            C::Pitch,
+            C::FrontSprung,
+            C::RearSprung,
+            C::FrontWheel,
+            C::RearWheel,
+        ];
+        let max_of = |cs: &[Coordinate]| cs.iter().map(|c| a(*c)).fold(0.0, f64::max);
+        if max_of(&slip) > max_of(&body) {
+            return (ModeName::TyreLag, share(&slip));
+        }
+        let wheel = a(C::FrontWheel).max(a(C::RearWheel));
+        let sprung = a(C::FrontSprung).max(a(C::RearSprung));
+        if wheel > sprung {
+            if a(C::FrontWheel) >= a(C::RearWheel) {
+                (ModeName::FrontHop, share(&[C::FrontWheel]))
+            } else {
+                (ModeName::RearHop, share(&[C::RearWheel]))
+            }
+        } else {
+            let in_phase = (shape.get(C::FrontSprung) * shape.get(C::RearSprung).conj()).re;
+            let confidence = share(&[C::FrontSprung, C::RearSprung, C::Pitch]);
+            if in_phase >= 0.0 {
+                (ModeName::Bounce, confidence)
+            } else {
+                (ModeName::Pitch, confidence)
+            }
+        }
+    }
+}

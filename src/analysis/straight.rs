@@ -1,0 +1,233 @@
+//! Straight running at one speed as a [`SpeedModel`]: trim, linearization, eigenpairs and mode
+//! shapes, for the motorcycle ([`MotorcycleStraight`]) and the benchmark bicycle
+//! ([`BicycleStraight`]).
+
+use nalgebra::DMatrix;
+
+use super::eigen::{eigen, eigen_without_frozen, Complex64, EigenError, Eigenpair};
+use super::linearize::{linearize_straight, LinearizeError};
+use super::modes::{Coordinate, ModeShape, NEUTRAL};
+use super::sweep::{Root, SpeedModel, SpeedPoint};
+use super::trim::{straight_trim, straight_trim_near, StraightTrim, TrimError, TrimOptions};
+use crate::model::knife_edge::{state as bike_state, KnifeEdgeBicycle, KnifeEdgeError};
+use crate::model::{reduced, ModelError, MotorcycleModel};
+use crate::vehicle::BenchmarkSpec;
+
+/// Why a straight-running analysis failed at a speed.
+#[derive(Debug, thiserror::Error)]
+pub enum StraightError {
+    /// No trim.
+    #[error(transparent)]
+    Trim(#[from] TrimError),
+    /// The linearization failed.
+    #[error("linearization: {0}")]
+    Linearize(#[from] LinearizeError<ModelError>),
+    /// The eigendecomposition failed.
+    #[error("eigenvalues: {0}")]
+    Eigen(#[from] EigenError),
+    /// The bicycle model failed.
+    #[error("bicycle model: {0}")]
+    Bicycle(#[from] KnifeEdgeError),
+}
+
+/// The roots (Im λ ≥ 0) of `pairs`, each with the shape `shape` gives, sorted by frequency
+/// then real part.
+fn roots(pairs: &[Eigenpair], shape: impl Fn(&Eigenpair) -> ModeShape) -> Vec<Root> {
+    let mut out: Vec<Root> = pairs
+        .iter()
+        .filter(|p| p.value.im >= 0.0)
+        .map(|p| Root::new(p.value, shape(p)))
+        .collect();
+    out.sort_by(|a, b| {
+        a.value
+            .im
+            .total_cmp(&b.value.im)
+            .then(a.value.re.total_cmp(&b.value.re))
+    });
+    out
+}
+
+/// 1/λ for turning a rate into a displacement amplitude (1 for a neutral root, whose shape is
+/// not used for naming).
+fn per_lambda(value: Complex64) -> Complex64 {
+    if value.norm() < NEUTRAL {
+        Complex64::new(1.0, 0.0)
+    } else {
+        Complex64::new(1.0, 0.0) / value
+    }
+}
+
+/// The motorcycle of [`MotorcycleModel`] running straight: the trim continued from the
+/// neighbouring speed, the 21-state linearization, the frozen states removed (see
+/// [`eigen_without_frozen`]), the eigenpairs.
+pub struct MotorcycleStraight<'a> {
+    model: &'a MotorcycleModel,
+    geometry: ShapeGeometry,
+}
+
+/// Lengths that turn the reduced eigenvector into a [`ModeShape`].
+#[derive(Debug, Clone, Copy)]
+struct ShapeGeometry {
+    /// Wheelbase (m): lengths are divided by it.
+    wheelbase: f64,
+    /// x of the front and rear wheel centres in the rear frame (m).
+    x_front: f64,
+    x_rear: f64,
+    /// Vertical wheel travel per unit fork compression (cos caster).
+    fork_vertical: f64,
+    /// Vertical wheel travel per rad of swingarm rotation (m).
+    swingarm_vertical: f64,
+    /// Unloaded radii (m).
+    r_front: f64,
+    r_rear: f64,
+}
+
+impl<'a> MotorcycleStraight<'a> {
+    /// The analysis of `model`.
+    pub fn new(model: &'a MotorcycleModel) -> Self {
+        let spec = &model.spec;
+        let g = &spec.geometry;
+        MotorcycleStraight {
+            model,
+            geometry: ShapeGeometry {
+                wheelbase: g.wheelbase,
+                x_front: spec.points.front_wheel_centre[0],
+                x_rear: spec.points.rear_wheel_centre[0],
+                fork_vertical: g.caster.cos(),
+                swingarm_vertical: g.swingarm_length * g.swingarm_angle.cos(),
+                r_front: model.front_tyre.torus.unloaded_radius,
+                r_rear: model.rear_tyre.torus.unloaded_radius,
+            },
+        }
+    }
+}
+
+impl ShapeGeometry {
+    /// The mode shape of a reduced-state eigenpair (see [`crate::analysis::modes`]).
+    fn shape(&self, p: &Eigenpair) -> ModeShape {
+        use Coordinate as C;
+        let v = &p.vector;
+        let inv = per_lambda(p.value);
+        let l = self.wheelbase;
+        let z = v[reduced::Z];
+        let pitch = v[reduced::PITCH];
+        // rear frame vertical at x: z − θ·x (θ positive nose down)
+        let sprung = |x: f64| z - pitch * x;
+        let (front, rear) = (sprung(self.x_front), sprung(self.x_rear));
+        let mut s = ModeShape::default();
+        s.set(C::Roll, v[reduced::ROLL]);
+        s.set(C::Yaw, v[reduced::OMEGA_Z] * inv);
+        s.set(C::Steer, v[reduced::STEER]);
+        s.set(C::Lateral, v[reduced::U_Y] * inv / l);
+        s.set(C::FrontSlipLag, v[reduced::FRONT_TAN_ALPHA]);
+        s.set(C::RearSlipLag, v[reduced::REAR_TAN_ALPHA]);
+        s.set(C::Pitch, pitch);
+        s.set(C::FrontSprung, front / l);
+        s.set(C::RearSprung, rear / l);
+        s.set(
+            C::FrontWheel,
+            (front + v[reduced::FORK] * self.fork_vertical) / l,
+        );
+        s.set(
+            C::RearWheel,
+            (rear + v[reduced::SWINGARM] * self.swingarm_vertical) / l,
+        );
+        s.set(C::FrontSpinLag, v[reduced::FRONT_KAPPA]);
+        s.set(C::RearSpinLag, v[reduced::REAR_KAPPA]);
+        s.set(
+            C::FrontSpin,
+            v[reduced::FRONT_SPIN_RATE] * inv * self.r_front / l,
+        );
+        s.set(
+            C::RearSpin,
+            v[reduced::REAR_SPIN_RATE] * inv * self.r_rear / l,
+        );
+        s.set(C::Forward, v[reduced::U_X] * inv / l);
+        s
+    }
+}
+
+impl SpeedModel for MotorcycleStraight<'_> {
+    type Warm = StraightTrim;
+    type Error = StraightError;
+
+    fn analyse(
+        &self,
+        speed: f64,
+        warm: Option<&StraightTrim>,
+    ) -> Result<(SpeedPoint, StraightTrim), StraightError> {
+        let trim = match warm {
+            Some(near) => straight_trim_near(self.model, speed, near, &TrimOptions::default())?,
+            None => straight_trim(self.model, speed)?,
+        };
+        let lin = linearize_straight(self.model, &trim)?;
+        let (pairs, frozen) = eigen_without_frozen(&lin.a)?;
+        let names = self.model.reduced_layout().names;
+        let point = SpeedPoint {
+            speed,
+            roots: roots(&pairs, |p| self.geometry.shape(p)),
+            linearization_error: lin.error_estimate,
+            frozen: frozen.iter().map(|&i| names[i]).collect(),
+        };
+        Ok((point, trim))
+    }
+}
+
+/// The benchmark bicycle (knife-edge wheels, no slip) running straight: the 4-state
+/// linearization of [`KnifeEdgeBicycle`] (roll, steer and their rates; ISO signs).
+pub struct BicycleStraight {
+    bike: KnifeEdgeBicycle,
+    /// Wheelbase w, trail c (m) and steer-axis tilt λ (rad) for the kinematic yaw rate.
+    wheelbase: f64,
+    trail: f64,
+    steer_axis_tilt: f64,
+}
+
+impl BicycleStraight {
+    /// The analysis of the bicycle `spec`.
+    pub fn new(spec: &BenchmarkSpec) -> Result<Self, KnifeEdgeError> {
+        let iso = crate::vehicle::benchmark_to_iso(spec);
+        Ok(BicycleStraight {
+            bike: KnifeEdgeBicycle::from_spec(spec)?,
+            wheelbase: iso.wheelbase,
+            trail: iso.trail,
+            steer_axis_tilt: iso.steer_axis_tilt,
+        })
+    }
+
+    /// The shape of an eigenpair: roll, steer, and the yaw of the no-slip kinematics
+    /// ψ̇ = (V δ + c δ̇) cos λ / w.
+    fn shape(&self, speed: f64, p: &Eigenpair) -> ModeShape {
+        let v = &p.vector;
+        let steer = v[bike_state::STEER];
+        let steer_rate = v[bike_state::STEER_RATE];
+        let yaw_rate =
+            (steer * speed + steer_rate * self.trail) * self.steer_axis_tilt.cos() / self.wheelbase;
+        let mut s = ModeShape::default();
+        s.set(Coordinate::Roll, v[bike_state::ROLL]);
+        s.set(Coordinate::Steer, steer);
+        s.set(Coordinate::Yaw, yaw_rate * per_lambda(p.value));
+        s
+    }
+}
+
+impl SpeedModel for BicycleStraight {
+    type Warm = ();
+    type Error = StraightError;
+
+    fn analyse(&self, speed: f64, _warm: Option<&()>) -> Result<(SpeedPoint, ()), StraightError> {
+        let lin = self.bike.linearize(speed)?;
+        let a = DMatrix::from_fn(4, 4, |i, j| lin.a[(i, j)]);
+        let pairs = eigen(&a)?;
+        let scale = a.amax().max(1.0);
+        Ok((
+            SpeedPoint {
+                speed,
+                roots: roots(&pairs, |p| self.shape(speed, p)),
+                linearization_error: lin.a_error_estimate / scale,
+                frozen: Vec::new(),
+            },
+            (),
+        ))
+    }
+}

@@ -1,0 +1,393 @@
+//! Eigenvalue sweeps over speed: the analysis at each speed (in parallel), mode tracking by
+//! shape similarity, names settled per tracked branch, and critical speeds by root bracketing.
+//!
+//! # Points in parallel, results independent of the thread count
+//!
+//! The speeds are sorted and cut into chunks of [`CHUNK`] consecutive speeds. Each chunk starts
+//! cold (the model's own start, e.g. a trim continued from rest) and continues warm from its
+//! previous speed; chunks run on rayon's pool. The chunking does not depend on the number of
+//! threads, so neither do the results.
+//!
+//! # Tracking
+//!
+//! One root per conjugate pair (Im λ ≥ 0) and per real root. Between neighbouring speeds, roots
+//! are paired greedily by the cost (1 − MAC) + |Δλ| / max(|λ|, |λ′|, 1) (MAC of the
+//! [`ModeShape`]s), cheapest first, pairs costing more than [`MATCH_LIMIT`] not at all. A root
+//! left unpaired starts a branch, a branch left unpaired ends. Where two real roots merge into a
+//! pair, the pair continues the more similar real root's branch and the other ends; where a
+//! pair splits, one real root continues it.
+//!
+//! # Names
+//!
+//! Each root gets a name and confidence from [`classify`]; a branch takes the name with the
+//! largest summed confidence along it. A name only one mode may carry ([`ModeName::is_unique`])
+//! that two overlapping branches both take stays with the larger sum; the other takes its next
+//! best name not in use, else `other`. Every root then carries its branch's name.
+//!
+//! # Critical speeds
+//!
+//! Where a uniquely named branch's real part changes sign between neighbouring speeds, the
+//! crossing is refined by the Illinois variant of regula falsi on Re λ(V), the root at each
+//! trial speed being the one most similar to the branch's root at the bracket's nearer end.
+
+use rayon::prelude::*;
+
+use super::eigen::Complex64;
+use super::modes::{classify, ModeName, ModeShape, NEUTRAL};
+
+/// Speeds per chunk (see the module docs).
+pub const CHUNK: usize = 16;
+
+/// Largest pairing cost of two roots at neighbouring speeds that still continues a branch.
+pub const MATCH_LIMIT: f64 = 1.2;
+
+/// One eigenvalue (one per conjugate pair) at one speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Root {
+    /// λ (1/s), Im λ ≥ 0.
+    pub value: Complex64,
+    /// Im λ / 2π (Hz).
+    pub frequency_hz: f64,
+    /// −Re λ / |λ|.
+    pub damping_ratio: f64,
+    /// The mode shape in physical coordinates.
+    pub shape: ModeShape,
+    /// The name from the shape alone, and its confidence.
+    pub guess: (ModeName, f64),
+    /// The settled name (after tracking; the guess until then).
+    pub name: ModeName,
+    /// Index of the tracked branch (after tracking).
+    pub branch: usize,
+}
+
+impl Root {
+    /// A root from an eigenvalue and its shape, named from the shape.
+    pub fn new(value: Complex64, shape: ModeShape) -> Self {
+        let guess = classify(value, &shape);
+        let modulus = value.norm();
+        Root {
+            value,
+            frequency_hz: value.im.abs() / (2.0 * std::f64::consts::PI),
+            damping_ratio: if modulus >= NEUTRAL {
+                -value.re / modulus
+            } else {
+                0.0
+            },
+            shape,
+            guess,
+            name: guess.0,
+            branch: usize::MAX,
+        }
+    }
+
+    /// Re λ > 0 and |λ| ≥ [`NEUTRAL`].
+    pub fn is_unstable(&self) -> bool {
+        self.value.re > 0.0 && !self.is_neutral()
+    }
+
+    /// |λ| < [`NEUTRAL`]: a motion that neither grows nor decays (the speed mode of a model
+    /// without speed-dependent resistance); its damping ratio is reported as 0.
+    pub fn is_neutral(&self) -> bool {
+        self.value.norm() < NEUTRAL
+    }
+
+    /// Pairing cost with `other` (see the module docs).
+    pub fn cost(&self, other: &Root) -> f64 {
+        let scale = self.value.norm().max(other.value.norm()).max(1.0);
+        (1.0 - self.shape.mac(&other.shape)) + (self.value - other.value).norm() / scale
+    }
+}
+
+/// The eigen analysis at one speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpeedPoint {
+    /// Forward speed (m/s).
+    pub speed: f64,
+    /// The roots, sorted by frequency then real part.
+    pub roots: Vec<Root>,
+    /// The linearization's relative truncation-error estimate.
+    pub linearization_error: f64,
+    /// States left out of the eigen analysis because they cannot move (their rows of A are
+    /// zero; see [`crate::analysis::eigen::eigen_without_frozen`]).
+    pub frozen: Vec<&'static str>,
+}
+
+/// A model whose straight running can be analysed at any speed.
+pub trait SpeedModel: Sync {
+    /// What carries over from one speed to the next (a trim to start from).
+    type Warm: Clone + Send + Sync;
+    /// Why a speed could not be analysed.
+    type Error: std::error::Error + Send + Sync + 'static;
+
+    /// The eigen analysis at `speed` (m/s), started from `warm` (a neighbouring speed's) if
+    /// given; returns what the next speed can start from.
+    fn analyse(
+        &self,
+        speed: f64,
+        warm: Option<&Self::Warm>,
+    ) -> Result<(SpeedPoint, Self::Warm), Self::Error>;
+}
+
+/// A sweep's failure: the speed and why.
+#[derive(Debug, thiserror::Error)]
+#[error("at {speed} m/s: {source}")]
+pub struct SweepError<E: std::error::Error + 'static> {
+    /// The speed that failed (m/s).
+    pub speed: f64,
+    /// Why.
+    #[source]
+    pub source: E,
+}
+
+/// A point where a mode's real part crosses zero.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CriticalSpeed {
+    /// The mode.
+    pub mode: ModeName,
+    /// Speed of the crossing (m/s).
+    pub speed: f64,
+    /// True when the mode is unstable above this speed (Re λ rising through 0).
+    pub unstable_above: bool,
+    /// Frequency at the crossing (Hz).
+    pub frequency_hz: f64,
+}
+
+/// A tracked sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep {
+    /// The points, by increasing speed.
+    pub points: Vec<SpeedPoint>,
+    /// Name of each branch (index = [`Root::branch`]).
+    pub branches: Vec<ModeName>,
+    /// Critical speeds, by increasing speed.
+    pub critical: Vec<CriticalSpeed>,
+}
+
+/// Runs `model` at every speed (sorted ascending, duplicates removed), tracks and names the
+/// modes and finds the critical speeds. `progress` is called once per finished speed (from any
+/// thread). Runs on the current rayon pool.
+pub fn sweep<M: SpeedModel>(
+    model: &M,
+    speeds: &[f64],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Sweep, SweepError<M::Error>> {
+    let mut sorted = speeds.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted.dedup();
+    let chunks: Vec<Vec<(SpeedPoint, M::Warm)>> = sorted
+        .par_chunks(CHUNK)
+        .map(|chunk| {
+            let mut out: Vec<(SpeedPoint, M::Warm)> = Vec::with_capacity(chunk.len());
+            for &speed in chunk {
+                let warm = out.last().map(|(_, w)| w);
+                let result = model
+                    .analyse(speed, warm)
+                    .map_err(|source| SweepError { speed, source })?;
+                out.push(result);
+                progress();
+            }
+            Ok(out)
+        })
+        .collect::<Result<_, _>>()?;
+    let (mut points, warms): (Vec<SpeedPoint>, Vec<M::Warm>) = chunks.into_iter().flatten().unzip();
+    let branches = track(&mut points);
+    let critical = critical_speeds(model, &points, &warms, &branches)?;
+    Ok(Sweep {
+        points,
+        branches,
+        critical,
+    })
+}
+
+/// Links the roots of neighbouring points into branches and settles the names (see the module
+/// docs); returns each branch's name.
+pub fn track(points: &mut [SpeedPoint]) -> Vec<ModeName> {
+    let mut next_branch = 0;
+    for k in 0..points.len() {
+        if k == 0 {
+            for r in &mut points[0].roots {
+                r.branch = next_branch;
+                next_branch += 1;
+            }
+            continue;
+        }
+        let (before, after) = points.split_at_mut(k);
+        let prev = &before[k - 1].roots;
+        let cur = &mut after[0].roots;
+        let mut costs: Vec<(f64, usize, usize)> = Vec::with_capacity(prev.len() * cur.len());
+        for (i, p) in prev.iter().enumerate() {
+            for (j, c) in cur.iter().enumerate() {
+                costs.push((p.cost(c), i, j));
+            }
+        }
+        costs.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+        let mut prev_used = vec![false; prev.len()];
+        for (cost, i, j) in costs {
+            if cost > MATCH_LIMIT || prev_used[i] || cur[j].branch != usize::MAX {
+                continue;
+            }
+            prev_used[i] = true;
+            cur[j].branch = prev[i].branch;
+        }
+        for r in cur.iter_mut().filter(|r| r.branch == usize::MAX) {
+            r.branch = next_branch;
+            next_branch += 1;
+        }
+    }
+    let names = settle_names(points, next_branch);
+    for p in points.iter_mut() {
+        for r in &mut p.roots {
+            r.name = names[r.branch];
+        }
+    }
+    names
+}
+
+/// The name of each of `count` branches (see the module docs).
+fn settle_names(points: &[SpeedPoint], count: usize) -> Vec<ModeName> {
+    // votes[b][name] = summed confidence; span[b] = (first, last) point index
+    let mut votes = vec![[0.0_f64; ModeName::ALL.len()]; count];
+    let mut span = vec![(usize::MAX, 0_usize); count];
+    for (k, p) in points.iter().enumerate() {
+        for r in &p.roots {
+            let slot = ModeName::ALL
+                .iter()
+                .position(|n| *n == r.guess.0)
+                .unwrap_or(10);
+            votes[r.branch][slot] += r.guess.1.max(1e-6);
+            span[r.branch].0 = span[r.branch].0.min(k);
+            span[r.branch].1 = span[r.branch].1.max(k);
+        }
+    }
+    let ranked = |b: usize| -> Vec<(ModeName, f64)> {
+        let mut v: Vec<(ModeName, f64)> = ModeName::ALL
+            .iter()
+            .zip(votes[b])
+            .filter(|(_, s)| *s > 0.0)
+            .map(|(n, s)| (*n, s))
+            .collect();
+        v.sort_by(|a, b| b.1.total_cmp(&a.1));
+        v
+    };
+    let overlap = |a: usize, b: usize| span[a].0 <= span[b].1 && span[b].0 <= span[a].1;
+    let mut names = vec![ModeName::Other; count];
+    // Strongest claims first, so a weaker branch yields a unique name.
+    let mut claims: Vec<(f64, usize, ModeName)> = (0..count)
+        .flat_map(|b| ranked(b).into_iter().map(move |(n, s)| (s, b, n)))
+        .collect();
+    claims.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    let mut named = vec![false; count];
+    for (_, b, name) in claims {
+        if named[b] {
+            continue;
+        }
+        let taken = name.is_unique()
+            && (0..count).any(|o| o != b && named[o] && names[o] == name && overlap(o, b));
+        if !taken {
+            names[b] = name;
+            named[b] = true;
+        }
+    }
+    names
+}
+
+/// The critical speeds of the uniquely named branches (see the module docs).
+fn critical_speeds<M: SpeedModel>(
+    model: &M,
+    points: &[SpeedPoint],
+    warms: &[M::Warm],
+    names: &[ModeName],
+) -> Result<Vec<CriticalSpeed>, SweepError<M::Error>> {
+    let mut found = Vec::new();
+    for k in 1..points.len() {
+        for left in &points[k - 1].roots {
+            if !names[left.branch].is_unique() {
+                continue;
+            }
+            let Some(right) = points[k].roots.iter().find(|r| r.branch == left.branch) else {
+                continue;
+            };
+            let (a, b) = (left.value.re, right.value.re);
+            if (a > 0.0) == (b > 0.0) {
+                continue;
+            }
+            let ends = [(points[k - 1].speed, left), (points[k].speed, right)];
+            let crossing = refine(model, ends, [&warms[k - 1], &warms[k]])?;
+            found.push(CriticalSpeed {
+                mode: names[left.branch],
+                speed: crossing.0,
+                unstable_above: b > 0.0,
+                frequency_hz: crossing.1,
+            });
+        }
+    }
+    found.sort_by(|a, b| a.speed.total_cmp(&b.speed));
+    Ok(found)
+}
+
+/// Speed (m/s) and frequency (Hz) where the branch through the two bracketing roots crosses
+/// Re λ = 0.
+fn refine<M: SpeedModel>(
+    model: &M,
+    ends: [(f64, &Root); 2],
+    warms: [&M::Warm; 2],
+) -> Result<(f64, f64), SweepError<M::Error>> {
+    let (mut va, mut ra) = (ends[0].0, ends[0].1.clone());
+    let (mut vb, mut rb) = (ends[1].0, ends[1].1.clone());
+    let (mut fa, mut fb) = (ra.value.re, rb.value.re);
+    let mut side = 0_i8;
+    for _ in 0..60 {
+        if (vb - va).abs() <= 1e-10 * va.abs().max(1.0) {
+            break;
+        }
+        let v = (va * fb - vb * fa) / (fb - fa);
+        let v = if v > va.min(vb) && v < va.max(vb) {
+            v
+        } else {
+            0.5 * (va + vb)
+        };
+        let near_a = (v - va).abs() <= (vb - v).abs();
+        let (reference, warm) = if near_a {
+            (&ra, warms[0])
+        } else {
+            (&rb, warms[1])
+        };
+        let (point, _) = model
+            .analyse(v, Some(warm))
+            .map_err(|source| SweepError { speed: v, source })?;
+        let Some(root) = point
+            .roots
+            .into_iter()
+            .min_by(|x, y| reference.cost(x).total_cmp(&reference.cost(y)))
+        else {
+            break;
+        };
+        let f = root.value.re;
+        if f == 0.0 {
+            return Ok((v, root.frequency_hz));
+        }
+        if (f > 0.0) == (fa > 0.0) {
+            va = v;
+            fa = f;
+            ra = root;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            vb = v;
+            fb = f;
+            rb = root;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    let (v, r) = if fa.abs() <= fb.abs() {
+        (va, &ra)
+    } else {
+        (vb, &rb)
+    };
+    Ok((v, r.frequency_hz))
+}

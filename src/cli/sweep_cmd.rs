@@ -1,0 +1,306 @@
+//! `wobble sweep`: eigenvalues of straight running over a range of speeds, tracked and named,
+//! with critical speeds, a long-format CSV, JSON and plots.
+
+use std::fs::File;
+use std::io::{BufWriter, IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{anyhow, Context};
+use clap::Args;
+use wobble::analysis::modes::ModeName;
+use wobble::analysis::straight::MotorcycleStraight;
+use wobble::analysis::sweep::{sweep, Root, SpeedModel, Sweep};
+
+use super::files::write_replacing;
+use super::output::say;
+use super::vehicle_analysis::{check_speed, load_vehicle, Loaded, Vehicle};
+use super::Failure;
+
+/// Arguments of `wobble sweep`.
+///
+/// Runs the straight-running eigen analysis of `wobble modes` at every speed (in parallel),
+/// tracks each mode over speed by the similarity of its shape so it keeps its name through
+/// crossings, and prints a summary per mode and the critical speeds where a mode's real part
+/// crosses zero (found by root bracketing between the sweep's speeds).
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct SweepArgs {
+    /// Vehicle description file (.toml, motorcycle or benchmark form).
+    vehicle: PathBuf,
+    /// Speeds (m/s): `START:STOP:STEP` (STOP included) or a list `5,10,20`.
+    #[arg(long)]
+    speeds: String,
+    /// Write the eigenvalues as CSV, one row per eigenvalue (one per conjugate pair, imag ≥ 0):
+    /// `speed,mode,real,imag,frequency_hz,damping_ratio` (m/s, -, 1/s, rad/s, Hz, -).
+    #[arg(long, value_name = "OUT.csv")]
+    csv: Option<PathBuf>,
+    /// Print the whole sweep as JSON instead of the summary.
+    #[arg(long)]
+    json: bool,
+    /// Worker threads (default: all cores). Results do not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Override a number of the vehicle file: `path.to.key=value` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<String>,
+}
+
+/// Most speeds one sweep takes.
+const MAX_SPEEDS: usize = 1_000_000;
+
+/// Parses `START:STOP:STEP` (STOP included; when STEP does not divide the range, STOP is
+/// added as the last speed) or a comma-separated list.
+pub fn parse_speeds(text: &str) -> Result<Vec<f64>, String> {
+    let number = |s: &str| -> Result<f64, String> {
+        s.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("`{}` is not a number", s.trim()))
+    };
+    let speeds = if text.contains(':') {
+        let parts: Vec<&str> = text.split(':').collect();
+        let [start, stop, step] = parts[..] else {
+            return Err("expected START:STOP:STEP".into());
+        };
+        let (start, stop, step) = (number(start)?, number(stop)?, number(step)?);
+        if !(step.is_finite() && step > 0.0) {
+            return Err(format!("STEP {step}: expected a finite step > 0"));
+        }
+        if !(start.is_finite() && stop.is_finite() && stop >= start) {
+            return Err(format!("{start}:{stop}: expected finite START ≤ STOP"));
+        }
+        let intervals = ((stop - start) / step + 1e-9).floor();
+        if intervals >= MAX_SPEEDS as f64 {
+            return Err(format!("more than {MAX_SPEEDS} speeds"));
+        }
+        let mut v: Vec<f64> = (0..=intervals as usize)
+            .map(|k| start + k as f64 * step)
+            .collect();
+        if let Some(&last) = v.last() {
+            if stop - last > 1e-9 * step {
+                v.push(stop);
+            } else {
+                *v.last_mut().expect("non-empty") = stop;
+            }
+        }
+        v
+    } else {
+        text.split(',').map(number).collect::<Result<_, _>>()?
+    };
+    if speeds.is_empty() {
+        return Err("no speeds".into());
+    }
+    if let Some(bad) = speeds.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+        return Err(format!("speed {bad}: expected speeds > 0 m/s"));
+    }
+    Ok(speeds)
+}
+
+/// Runs `wobble sweep`.
+pub fn run(args: SweepArgs) -> Result<(), Failure> {
+    let speeds = parse_speeds(&args.speeds)
+        .map_err(|e| Failure::input(anyhow!("--speeds {}: {e}", args.speeds)))?;
+    for v in &speeds {
+        check_speed("--speeds", *v)?;
+    }
+    let loaded = load_vehicle(&args.vehicle, &args.set)?;
+    let threads = args.threads.unwrap_or(0);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Failure::input(anyhow!("--threads {threads}: {e}")))?;
+    let start = Instant::now();
+    let result = pool.install(|| match &loaded.vehicle {
+        Vehicle::Motorcycle(model) => run_sweep(&MotorcycleStraight::new(model), &speeds),
+        Vehicle::Bicycle(bike) => run_sweep(bike.as_ref(), &speeds),
+    });
+    let seconds = start.elapsed().as_secs_f64();
+    let result =
+        result.map_err(|e| Failure::analysis(anyhow!("{}: {e}", args.vehicle.display())))?;
+    if let Some(path) = &args.csv {
+        write_replacing(path, |tmp| write_csv(&result, tmp)).map_err(Failure::analysis)?;
+    }
+    if args.json {
+        let text =
+            serde_json::to_string_pretty(&json(&loaded, &result)).map_err(Failure::analysis)?;
+        say!("{text}");
+    } else {
+        summary(&loaded, &result, seconds, pool.current_num_threads());
+        if let Some(path) = &args.csv {
+            let rows: usize = result.points.iter().map(|p| p.roots.len()).sum();
+            say!("wrote {} ({rows} eigenvalue rows)", path.display());
+        }
+    }
+    Ok(())
+}
+
+/// The sweep with a progress bar on a terminal.
+fn run_sweep<M: SpeedModel>(model: &M, speeds: &[f64]) -> anyhow::Result<Sweep> {
+    let bar = if std::io::stderr().is_terminal() && speeds.len() >= 200 {
+        indicatif::ProgressBar::new(speeds.len() as u64)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let result = sweep(model, speeds, &|| bar.inc(1));
+    bar.finish_and_clear();
+    Ok(result?)
+}
+
+fn write_csv(sweep: &Sweep, path: &Path) -> anyhow::Result<()> {
+    let file =
+        File::create(path).with_context(|| format!("{}: cannot create output", path.display()))?;
+    let mut w = BufWriter::new(file);
+    let io = |e: std::io::Error| anyhow!("{}: cannot write: {e}", path.display());
+    writeln!(w, "speed,mode,real,imag,frequency_hz,damping_ratio").map_err(io)?;
+    for p in &sweep.points {
+        for r in &p.roots {
+            writeln!(
+                w,
+                "{},{},{},{},{},{}",
+                p.speed, r.name, r.value.re, r.value.im, r.frequency_hz, r.damping_ratio
+            )
+            .map_err(io)?;
+        }
+    }
+    w.flush().map_err(io)
+}
+
+fn json(loaded: &Loaded, sweep: &Sweep) -> serde_json::Value {
+    let points: Vec<serde_json::Value> = sweep
+        .points
+        .iter()
+        .map(|p| {
+            let eigenvalues: Vec<serde_json::Value> = p
+                .roots
+                .iter()
+                .map(|r| {
+                    serde_json::json!({
+                        "real": r.value.re,
+                        "imag": r.value.im,
+                        "mode": r.name.as_str(),
+                        "branch": r.branch,
+                        "frequency_hz": r.frequency_hz,
+                        "damping_ratio": r.damping_ratio,
+                    })
+                })
+                .collect();
+            serde_json::json!({
+                "speed": p.speed,
+                "linearization_error": p.linearization_error,
+                "eigenvalues": eigenvalues,
+            })
+        })
+        .collect();
+    let critical: Vec<serde_json::Value> = sweep
+        .critical
+        .iter()
+        .map(|c| {
+            serde_json::json!({
+                "mode": c.mode.as_str(),
+                "speed": c.speed,
+                "unstable_above": c.unstable_above,
+                "frequency_hz": c.frequency_hz,
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "vehicle": loaded.name,
+        "dof": loaded.dof,
+        "states": loaded.states,
+        "frozen_states": sweep.points.first().map(|p| p.frozen.clone()).unwrap_or_default(),
+        "points": points,
+        "critical_speeds": critical,
+    })
+}
+
+fn summary(loaded: &Loaded, sweep: &Sweep, seconds: f64, threads: usize) {
+    let (first, last) = match (sweep.points.first(), sweep.points.last()) {
+        (Some(a), Some(b)) => (a.speed, b.speed),
+        _ => return,
+    };
+    say!(
+        "{}: {} speeds from {first} to {last} m/s in {:.3} s ({threads} threads)",
+        loaded.name,
+        sweep.points.len(),
+        seconds
+    );
+    let worst = sweep
+        .points
+        .iter()
+        .map(|p| p.linearization_error)
+        .fold(0.0, f64::max);
+    say!("largest linearization error estimate {worst:.1e} (relative, h vs h/2)");
+    say!("");
+    say!(
+        "{:<12} {:>13} {:>13} {:>17} {:>29} {:>8}",
+        "mode",
+        "speeds (m/s)",
+        "oscillating",
+        "frequency (Hz)",
+        "real part (1/s) first/max/last",
+        "min ζ"
+    );
+    for (branch, name) in sweep.branches.iter().enumerate() {
+        if matches!(name, ModeName::Other | ModeName::TyreLag) {
+            continue;
+        }
+        let roots: Vec<(f64, &Root)> = sweep
+            .points
+            .iter()
+            .filter_map(|p| {
+                p.roots
+                    .iter()
+                    .find(|r| r.branch == branch)
+                    .map(|r| (p.speed, r))
+            })
+            .collect();
+        let (Some((v0, r0)), Some((v1, r1))) = (roots.first(), roots.last()) else {
+            continue;
+        };
+        let oscillating: Vec<&(f64, &Root)> =
+            roots.iter().filter(|(_, r)| r.value.im > 0.0).collect();
+        let (range, frequency) = match (oscillating.first(), oscillating.last()) {
+            (Some((a, ra)), Some((b, rb))) => (
+                format!("{a}–{b}"),
+                format!("{:.3} → {:.3}", ra.frequency_hz, rb.frequency_hz),
+            ),
+            _ => ("no".to_string(), "-".to_string()),
+        };
+        let max_re = roots
+            .iter()
+            .map(|(_, r)| r.value.re)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let min_zeta = roots
+            .iter()
+            .map(|(_, r)| r.damping_ratio)
+            .fold(f64::INFINITY, f64::min);
+        say!(
+            "{:<12} {:>13} {:>13} {:>17} {:>29} {:>8.3}",
+            name.as_str(),
+            format!("{v0}–{v1}"),
+            range,
+            frequency,
+            format!("{:.3} / {:.3} / {:.3}", r0.value.re, max_re, r1.value.re),
+            min_zeta
+        );
+    }
+    say!("");
+    if sweep.critical.is_empty() {
+        say!("critical speeds: none in {first}–{last} m/s (no named mode changes stability)");
+    } else {
+        say!("critical speeds (Re λ = 0):");
+        for c in &sweep.critical {
+            say!(
+                "  {:<12} {:>12.6} m/s  {:>8.3} Hz   {}",
+                c.mode.as_str(),
+                c.speed,
+                c.frequency_hz,
+                if c.unstable_above {
+                    "unstable above"
+                } else {
+                    "stable above"
+                }
+            );
+        }
+    }
+}
