@@ -1,0 +1,94 @@
+//! `cargo bench --bench sweep`: the cost of one speed point of the light motorcycle's
+//! eigenvalue sweep (trim continued from the neighbouring speed + linearization + eigenpairs +
+//! mode shapes and names), its parts, one bare faer eigendecomposition of the same matrix size
+//! beside it, and the wall time of a 1000-speed sweep on 1 thread and on all cores.
+
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Instant;
+
+use nalgebra::DMatrix;
+use wobble::analysis::eigen::{eigen_unbalanced, eigen_without_frozen};
+use wobble::analysis::linearize::linearize_straight;
+use wobble::analysis::straight::MotorcycleStraight;
+use wobble::analysis::sweep::{sweep, SpeedModel};
+use wobble::analysis::trim::{straight_trim, straight_trim_near, TrimOptions};
+use wobble::model::MotorcycleModel;
+use wobble::vehicle::{load, VehicleSpec};
+
+/// Median and minimum time (µs) of `f` over `reps` runs after a warm-up.
+fn time<R>(reps: usize, mut f: impl FnMut() -> R) -> (f64, f64) {
+    for _ in 0..reps / 10 + 1 {
+        black_box(f());
+    }
+    let mut t: Vec<f64> = (0..reps)
+        .map(|_| {
+            let s = Instant::now();
+            black_box(f());
+            s.elapsed().as_secs_f64() * 1e6
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    (t[reps / 2], t[0])
+}
+
+fn main() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("vehicles/light-motorcycle.toml");
+    let spec = match load(&path, &[]).expect("the light motorcycle loads") {
+        VehicleSpec::Motorcycle(m) => m,
+        VehicleSpec::Benchmark(_) => panic!("expected a motorcycle"),
+    };
+    let model = MotorcycleModel::new(&spec).expect("model builds");
+    let analysis = MotorcycleStraight::new(&model);
+    let (v0, dv) = (15.0, 0.05);
+    let near = straight_trim(&model, v0).expect("trim at 15 m/s");
+    let trim = straight_trim(&model, v0 + dv).expect("trim at 15.05 m/s");
+    let lin = linearize_straight(&model, &trim).expect("linearize");
+    let (pairs, frozen) = eigen_without_frozen(&lin.a).expect("eigen");
+    let n = lin.a.nrows() - frozen.len();
+    let kept: Vec<usize> = (0..lin.a.nrows()).filter(|i| !frozen.contains(i)).collect();
+    let sub = DMatrix::from_fn(n, n, |i, j| lin.a[(kept[i], kept[j])]);
+    let reps = 400;
+
+    println!("light motorcycle, one sweep step {v0} -> {} m/s:", v0 + dv);
+    let opts = TrimOptions::default();
+    let (t_trim, _) = time(reps, || straight_trim_near(&model, v0 + dv, &near, &opts));
+    let (t_lin, _) = time(reps, || linearize_straight(&model, &trim));
+    let (t_eig, _) = time(reps, || eigen_without_frozen(&lin.a));
+    let (t_bare, _) = time(reps, || eigen_unbalanced(&sub));
+    let (t_point, t_point_min) = time(reps, || analysis.analyse(v0 + dv, Some(&near)));
+    println!("  trim from the neighbour   {t_trim:9.1} µs");
+    println!("  linearization (A and B)   {t_lin:9.1} µs");
+    println!(
+        "  eigenpairs ({n} x {n}, balanced, {} frozen states removed) {t_eig:9.1} µs",
+        frozen.len()
+    );
+    println!("  whole point (+ shapes, names) {t_point:9.1} µs (min {t_point_min:.1})");
+    println!("  bare faer eigendecomposition of a {n} x {n} matrix {t_bare:9.1} µs");
+    println!(
+        "  ratio point / bare eigendecomposition  {:.1}",
+        t_point / t_bare
+    );
+    println!("  ({} eigenpairs)", pairs.len());
+
+    let speeds: Vec<f64> = (0..1000).map(|k| 2.0 + 0.05 * k as f64).collect();
+    for threads in [1, 0] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool");
+        let used = pool.current_num_threads();
+        let mut best = f64::INFINITY;
+        for _ in 0..5 {
+            let s = Instant::now();
+            let result = pool.install(|| sweep(&analysis, &speeds, &|| ()));
+            best = best.min(s.elapsed().as_secs_f64());
+            black_box(result.expect("the sweep runs"));
+        }
+        println!(
+            "1000-speed sweep 2..51.95 m/s on {used} thread(s): {:.3} s (best of 5), {:.0} µs per point",
+            best,
+            best * 1e6 / 1000.0
+        );
+    }
+}
