@@ -6,11 +6,11 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::figure::{Figure, Line, Marker, Rgb, Style};
+use super::figure::{Align, Figure, Line, Marker, Rgb, ShadeAxis, Style};
 use super::font;
 use super::geometry::{self, Rect};
 use super::layout::metrics::{CAP, LABEL, LEGEND, SUBTITLE, TICK, TICK_LEN, TITLE};
-use super::layout::Layout;
+use super::layout::{BarLayout, Layout};
 use super::legend::{self, LegendBox, Swatch};
 use super::palette::{self, GRID, INK, LEGEND_EDGE, SUBTLE, ZERO_LINE};
 
@@ -20,6 +20,11 @@ const SHADE_ALPHA: f64 = 0.14;
 const LEGEND_ALPHA: f64 = 0.92;
 /// Marker radius, pixels.
 const MARKER_R: f64 = 4.0;
+/// Arrowhead length per pixel of line width, plus a constant, pixels.
+const ARROW_PER_WIDTH: f64 = 3.0;
+const ARROW_BASE: f64 = 7.0;
+/// Colour-bar steps drawn per pixel of its height (enough for a smooth ramp).
+const BAR_STEPS_PER_PX: f64 = 0.5;
 
 /// How layout pixels become backend pixels.
 #[derive(Debug, Clone, Copy)]
@@ -51,30 +56,38 @@ pub(crate) fn figure<DB: DrawingBackend>(
     for (series, &color) in fig.series.iter().zip(&colors) {
         for path in layout.pixel_paths(&series.points) {
             pen.styled_path(&path, &series.style, color)?;
+            if series.style.arrow {
+                pen.arrowhead(&path, series.style.width, color)?;
+            }
         }
         if let Some(marker) = series.style.marker {
             // The data points themselves, not the clipped paths' border points.
-            let finite = series
-                .points
-                .iter()
-                .filter(|p| p.0.is_finite() && p.1.is_finite());
-            for p in finite.map(|&p| layout.map(p)) {
+            for (i, &p) in series.points.iter().enumerate() {
+                if !(p.0.is_finite() && p.1.is_finite()) {
+                    continue;
+                }
+                let p = layout.map(p);
                 if layout.plot.contains(p) {
-                    pen.marker(p, marker, color)?;
+                    let c = series.marker_colors.get(i).copied().unwrap_or(color);
+                    pen.marker(p, marker, c)?;
                 }
             }
         }
     }
+    notes(&pen, fig, layout)?;
     pen.stroke_rect(&layout.plot, INK, 1.0)?;
     ticks(&pen, layout)?;
     labels(&pen, fig, layout)?;
+    if let (Some(bar), Some(spec)) = (&layout.color_bar, &fig.color_bar) {
+        color_bar(&pen, bar, &spec.label, |v| spec.color(v))?;
+    }
     if let Some(legend) = &layout.legend {
         legend_box(&pen, legend)?;
     }
     Ok(())
 }
 
-/// Shaded x-ranges, clipped to the plot frame.
+/// Shaded x- and y-ranges, clipped to the plot frame.
 fn shades<DB: DrawingBackend>(pen: &Pen<'_, DB>, fig: &Figure, layout: &Layout) -> DrawResult<DB> {
     let plot = layout.plot;
     for shade in &fig.shades {
@@ -82,27 +95,114 @@ fn shades<DB: DrawingBackend>(pen: &Pen<'_, DB>, fig: &Figure, layout: &Layout) 
             continue;
         }
         let color = rgb(shade.color.unwrap_or(palette::SHADE)).mix(SHADE_ALPHA);
-        let clamp = |x: f64| {
-            let px = layout.map((x, layout.y.lo)).0;
+        // The pixel position of `v` on the shade's axis, clamped to the frame's (lo, hi) edges
+        // (for y, hi is the top: the smaller pixel value).
+        let clamp = |v: f64| {
+            let (px, lo, hi) = match shade.axis {
+                ShadeAxis::X => (layout.map((v, layout.y.lo)).0, plot.x0, plot.x1),
+                ShadeAxis::Y => (layout.map((layout.x.lo, v)).1, plot.y1, plot.y0),
+            };
             if px.is_finite() {
-                px.clamp(plot.x0, plot.x1)
-            } else if x > 0.0 {
-                plot.x1
+                px.clamp(lo.min(hi), lo.max(hi))
+            } else if v > 0.0 {
+                hi
             } else {
-                plot.x0
+                lo
             }
         };
         let (a, b) = (clamp(shade.x0), clamp(shade.x1));
         if (b - a).abs() > 0.0 {
-            let band = Rect {
-                x0: a.min(b),
-                x1: a.max(b),
-                ..plot
+            let band = match shade.axis {
+                ShadeAxis::X => Rect {
+                    x0: a.min(b),
+                    x1: a.max(b),
+                    ..plot
+                },
+                ShadeAxis::Y => Rect {
+                    y0: a.min(b),
+                    y1: a.max(b),
+                    ..plot
+                },
             };
             pen.fill_rect(&band, color)?;
         }
     }
     Ok(())
+}
+
+/// Texts at data points; a note whose anchor is outside the plot frame is skipped.
+fn notes<DB: DrawingBackend>(pen: &Pen<'_, DB>, fig: &Figure, layout: &Layout) -> DrawResult<DB> {
+    for note in &fig.notes {
+        let p = layout.map(note.at);
+        if !(p.0.is_finite() && p.1.is_finite() && layout.plot.contains(p)) {
+            continue;
+        }
+        let h = match note.align {
+            Align::Left => HPos::Left,
+            Align::Center => HPos::Center,
+            Align::Right => HPos::Right,
+        };
+        let at = (
+            p.0 + note.offset.0,
+            p.1 + note.offset.1 + 0.5 * CAP * LEGEND,
+        );
+        pen.text(
+            &note.text,
+            LEGEND,
+            false,
+            note.color.unwrap_or(INK),
+            at,
+            h,
+            false,
+        )?;
+    }
+    Ok(())
+}
+
+/// A colour bar: the ramp in thin horizontal steps, a frame, ticks and labels on its right,
+/// and its label reading upwards.
+fn color_bar<DB: DrawingBackend>(
+    pen: &Pen<'_, DB>,
+    bar: &BarLayout,
+    label: &str,
+    color: impl Fn(f64) -> Rgb,
+) -> DrawResult<DB> {
+    let r = bar.rect;
+    let (lo, hi) = (bar.scale.lo, bar.scale.hi);
+    let steps = (r.h() * BAR_STEPS_PER_PX).ceil().max(1.0) as usize;
+    for k in 0..steps {
+        let (t0, t1) = (k as f64 / steps as f64, (k + 1) as f64 / steps as f64);
+        let v = lo + (0.5 * (t0 + t1)) * (hi - lo);
+        let band = Rect {
+            y0: r.y1 - t1 * r.h(),
+            y1: r.y1 - t0 * r.h(),
+            ..r
+        };
+        pen.fill_rect(&band, rgb(color(v)).mix(1.0))?;
+    }
+    pen.stroke_rect(&r, INK, 1.0)?;
+    for (v, text) in &bar.scale.ticks {
+        let py = bar.map(*v).round();
+        pen.line(&[(r.x1, py), (r.x1 + TICK_LEN, py)], INK, 1.0)?;
+        pen.text(
+            text,
+            TICK,
+            false,
+            INK,
+            (bar.tick_left, py + 0.5 * CAP * TICK),
+            HPos::Left,
+            false,
+        )?;
+    }
+    pen.text(
+        label,
+        LABEL,
+        false,
+        INK,
+        (bar.label_baseline, 0.5 * (r.y0 + r.y1)),
+        HPos::Center,
+        true,
+    )
 }
 
 /// Grid lines at the ticks, and darker lines at x = 0 and y = 0 when they are inside.
@@ -245,6 +345,9 @@ fn legend_box<DB: DrawingBackend>(pen: &Pen<'_, DB>, legend: &LegendBox) -> Draw
             Swatch::Series(style, color) => {
                 let path = [(x_sample, cy), (x_sample + legend::SWATCH, cy)];
                 pen.styled_path(&path, style, *color)?;
+                if style.arrow {
+                    pen.arrowhead(&path, style.width, *color)?;
+                }
                 if let Some(marker) = style.marker {
                     pen.marker((x_sample + 0.5 * legend::SWATCH, cy), marker, *color)?;
                 }
@@ -336,6 +439,31 @@ impl<DB: DrawingBackend> Pen<'_, DB> {
                 Ok(())
             }
         }
+    }
+
+    /// A filled arrowhead at the end of `path`, pointing along its last segment; the line
+    /// under it is covered, so a line ends at the arrow's tip.
+    fn arrowhead(&self, path: &[(f64, f64)], width: f64, color: Rgb) -> DrawResult<DB> {
+        let [.., a, tip] = path else {
+            return Ok(());
+        };
+        let (dx, dy) = (tip.0 - a.0, tip.1 - a.1);
+        let len = dx.hypot(dy);
+        if len <= 0.0 {
+            return Ok(());
+        }
+        let (ux, uy) = (dx / len, dy / len);
+        let head = (ARROW_BASE + ARROW_PER_WIDTH * width).min(0.6 * len);
+        let half = 0.4 * head;
+        let base = (tip.0 - head * ux, tip.1 - head * uy);
+        let pts = [
+            *tip,
+            (base.0 - half * uy, base.1 + half * ux),
+            (base.0 + half * uy, base.1 - half * ux),
+        ]
+        .map(|p| self.point(p));
+        self.root
+            .draw(&Polygon::new(pts.to_vec(), rgb(color).filled()))
     }
 
     fn marker(&self, p: (f64, f64), marker: Marker, color: Rgb) -> DrawResult<DB> {

@@ -1,4 +1,5 @@
-//! What a line chart shows, as plain data: title, axes, series, shaded x-ranges, legend.
+//! What a line chart shows, as plain data: title, axes, series, shaded bands, text notes, a
+//! colour bar, legend.
 //! Every figure kind of wobble (tyre curves, eigenvalue sweeps, root loci, cornering curves)
 //! builds one of these and hands it to [`super::render`]; nothing here knows how to draw.
 
@@ -46,6 +47,8 @@ pub struct Style {
     pub color: Option<Rgb>,
     /// Line width in pixels of a 1000-pixel-wide figure.
     pub width: f64,
+    /// An arrowhead at the end of every drawn piece of the line (phasors, vectors).
+    pub arrow: bool,
 }
 
 impl Default for Style {
@@ -55,6 +58,7 @@ impl Default for Style {
             marker: None,
             color: None,
             width: 2.0,
+            arrow: false,
         }
     }
 }
@@ -69,6 +73,13 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Line, marker and colour.
     pub style: Style,
+    /// One marker colour per point (e.g. from a [`ColorBar`]: a root locus coloured by
+    /// speed); empty, or shorter than `points`, leaves the rest in the series colour.
+    pub marker_colors: Vec<Rgb>,
+    /// Whether the series counts for the automatic axis ranges. `false` is for context curves
+    /// that should not stretch the axes: they are drawn where they fall in the range the other
+    /// series set, and clipped elsewhere.
+    pub autoscale: bool,
 }
 
 impl Series {
@@ -78,6 +89,8 @@ impl Series {
             name: name.into(),
             points,
             style: Style::default(),
+            marker_colors: Vec::new(),
+            autoscale: true,
         }
     }
 
@@ -111,14 +124,46 @@ impl Series {
         self.style.width = width;
         self
     }
+
+    /// The same series with an arrowhead at the end of its line.
+    pub fn with_arrow(mut self) -> Self {
+        self.style.arrow = true;
+        self
+    }
+
+    /// The same series with one marker colour per point (see [`Series::marker_colors`]).
+    pub fn with_marker_colors(mut self, colors: Vec<Rgb>) -> Self {
+        self.marker_colors = colors;
+        self
+    }
+
+    /// The same series, left out of the automatic axis ranges (see [`Series::autoscale`]).
+    pub fn without_autoscale(mut self) -> Self {
+        self.autoscale = false;
+        self
+    }
 }
 
-/// A shaded band over an x-range across the whole plot height (e.g. the unstable speed range).
+/// Which axis a [`Shade`]'s range is measured on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ShadeAxis {
+    /// An x-range across the whole plot height (an unstable speed range, Re λ > 0 in a
+    /// root locus).
+    #[default]
+    X,
+    /// A y-range across the whole plot width (Re λ > 0 or ζ < 0 over speed).
+    Y,
+}
+
+/// A shaded band over a range of one axis, across the whole plot. The ends may be infinite
+/// (`f64::INFINITY` for "everything above `x0`"); the band is clipped to the plot frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Shade {
-    /// Start of the band, x-axis units.
+    /// The axis the range is on.
+    pub axis: ShadeAxis,
+    /// Start of the band, in units of that axis.
     pub x0: f64,
-    /// End of the band, x-axis units.
+    /// End of the band, in units of that axis.
     pub x1: f64,
     /// Legend entry; `None` or empty keeps it out of the legend.
     pub label: Option<String>,
@@ -136,6 +181,9 @@ pub struct Axis {
     pub limits: Option<(f64, f64)>,
     /// Extend the automatic range to 0 when the data come within 30 % of their span of it.
     pub include_zero: bool,
+    /// Values the automatic range always covers besides the data, in axis units (0 to show a
+    /// stability boundary however far the data are from it); non-finite values are ignored.
+    pub include: Vec<f64>,
 }
 
 impl Axis {
@@ -145,7 +193,76 @@ impl Axis {
             label: label.into(),
             limits: None,
             include_zero: true,
+            include: Vec::new(),
         }
+    }
+
+    /// The same axis, with its automatic range always covering `values` (axis units).
+    pub fn including(mut self, values: &[f64]) -> Self {
+        self.include.extend_from_slice(values);
+        self
+    }
+}
+
+/// A text placed at a data point (a curve label, a phasor's name).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Note {
+    /// The anchor point, in axis units.
+    pub at: (f64, f64),
+    /// Offset of the text from the anchor, pixels of a 1000-pixel-wide figure, y down.
+    pub offset: (f64, f64),
+    /// Which part of the text sits at the offset anchor, horizontally; vertically the text
+    /// is centred on it.
+    pub align: Align,
+    /// The text.
+    pub text: String,
+    /// Text colour; `None` is the ink colour of the labels.
+    pub color: Option<Rgb>,
+}
+
+/// Horizontal alignment of a [`Note`] at its anchor.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Align {
+    /// The text starts at the anchor.
+    #[default]
+    Left,
+    /// The text is centred on the anchor.
+    Center,
+    /// The text ends at the anchor.
+    Right,
+}
+
+/// A colour key for per-point colours ([`Series::marker_colors`]): a vertical viridis bar
+/// right of the plot frame, with ticks from `lo` to `hi` in the units of `label`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ColorBar {
+    /// Label with units, e.g. `"Speed (m/s)"`.
+    pub label: String,
+    /// The value at the dark (purple) end.
+    pub lo: f64,
+    /// The value at the light (green) end.
+    pub hi: f64,
+}
+
+impl ColorBar {
+    /// A colour bar over `[lo, hi]`.
+    pub fn new(label: impl Into<String>, lo: f64, hi: f64) -> Self {
+        ColorBar {
+            label: label.into(),
+            lo,
+            hi,
+        }
+    }
+
+    /// The colour of `value` on this bar (clamped to its ends; a flat bar gives the dark end).
+    pub fn color(&self, value: f64) -> Rgb {
+        let span = self.hi - self.lo;
+        let t = if span.abs() > 0.0 && value.is_finite() {
+            (value - self.lo) / span
+        } else {
+            0.0
+        };
+        super::palette::ramp(t)
     }
 }
 
@@ -211,8 +328,16 @@ pub struct Figure {
     pub y: Axis,
     /// Curves and point sets, drawn in order (later ones on top).
     pub series: Vec<Series>,
-    /// Shaded x-ranges, drawn under the grid and the data.
+    /// Shaded bands, drawn under the grid and the data.
     pub shades: Vec<Shade>,
+    /// Texts at data points, drawn on top of the data (notes outside the frame are skipped).
+    pub notes: Vec<Note>,
+    /// A colour key right of the plot, if the series use per-point colours.
+    pub color_bar: Option<ColorBar>,
+    /// One axis unit is the same length on both axes (phasor diagrams, geometry): the
+    /// automatic range of one axis is widened about its centre to make it so. Fixed limits
+    /// are kept as given.
+    pub equal_aspect: bool,
     /// Legend placement and heading.
     pub legend: Legend,
     /// Palette for series without a fixed colour.
@@ -235,6 +360,9 @@ impl Figure {
             y: Axis::new(y_label),
             series: Vec::new(),
             shades: Vec::new(),
+            notes: Vec::new(),
+            color_bar: None,
+            equal_aspect: false,
             legend: Legend::default(),
             colors: ColorScheme::default(),
             size: (1000, 700),
@@ -249,10 +377,38 @@ impl Figure {
 
     /// Adds a shaded x-range `[x0, x1]` with an optional legend label.
     pub fn shade(&mut self, x0: f64, x1: f64, label: Option<&str>) -> &mut Self {
+        self.shade_on(ShadeAxis::X, x0, x1, label)
+    }
+
+    /// Adds a shaded y-range `[y0, y1]` with an optional legend label.
+    pub fn shade_y(&mut self, y0: f64, y1: f64, label: Option<&str>) -> &mut Self {
+        self.shade_on(ShadeAxis::Y, y0, y1, label)
+    }
+
+    fn shade_on(&mut self, axis: ShadeAxis, a: f64, b: f64, label: Option<&str>) -> &mut Self {
         self.shades.push(Shade {
-            x0,
-            x1,
+            axis,
+            x0: a,
+            x1: b,
             label: label.map(str::to_string),
+            color: None,
+        });
+        self
+    }
+
+    /// Adds a text at the data point `at` (see [`Note`]).
+    pub fn note(
+        &mut self,
+        at: (f64, f64),
+        offset: (f64, f64),
+        align: Align,
+        text: impl Into<String>,
+    ) -> &mut Self {
+        self.notes.push(Note {
+            at,
+            offset,
+            align,
+            text: text.into(),
             color: None,
         });
         self
@@ -282,6 +438,18 @@ impl Figure {
             pos,
             title: title.map(str::to_string),
         };
+        self
+    }
+
+    /// The same figure with a colour bar.
+    pub fn with_color_bar(mut self, bar: ColorBar) -> Self {
+        self.color_bar = Some(bar);
+        self
+    }
+
+    /// The same figure with equal axis scaling (see [`Figure::equal_aspect`]).
+    pub fn with_equal_aspect(mut self) -> Self {
+        self.equal_aspect = true;
         self
     }
 

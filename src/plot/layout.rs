@@ -1,9 +1,10 @@
 //! Where everything goes, in pixels of the figure (y down): the plot frame sized around the
-//! measured tick labels, the axis scales, the title and label positions, and the legend box.
+//! measured tick labels, the axis scales, the title and label positions, the colour bar and
+//! the legend box.
 //! Pure geometry: nothing here draws.
 
 use super::axis::{self, Margins, Scale};
-use super::figure::{Axis, Figure, LegendPos};
+use super::figure::{Axis, ColorBar, Figure, LegendPos};
 use super::font::text_width;
 use super::geometry::{self, Rect};
 use super::legend::{self, LegendBox};
@@ -43,6 +44,10 @@ pub(crate) mod metrics {
     pub const Y_TICK_PITCH: f64 = 55.0;
     /// Target distance between x ticks (labels are wider than they are tall).
     pub const X_TICK_PITCH: f64 = 100.0;
+    /// Space between the plot frame and a colour bar.
+    pub const BAR_GAP: f64 = 18.0;
+    /// Width of a colour bar.
+    pub const BAR_WIDTH: f64 = 18.0;
 }
 
 use metrics::*;
@@ -81,8 +86,77 @@ pub(crate) struct Layout {
     pub x_label_baseline: f64,
     /// Baseline (an x position: the label reads upwards) of the y-axis label.
     pub y_label_baseline: f64,
+    /// The colour bar, if any.
+    pub color_bar: Option<BarLayout>,
     /// The legend, if shown.
     pub legend: Option<LegendBox>,
+}
+
+/// A placed colour bar: the bar, its value scale (lo at the bottom) and its label position.
+#[derive(Debug, Clone)]
+pub(crate) struct BarLayout {
+    /// The bar itself.
+    pub rect: Rect,
+    /// Values along the bar, with ticks.
+    pub scale: Scale,
+    /// Left edge of the tick labels.
+    pub tick_left: f64,
+    /// Baseline (an x position: the label reads upwards) of the bar's label.
+    pub label_baseline: f64,
+    /// Total width from the plot frame to the end of the label.
+    pub width: f64,
+}
+
+impl BarLayout {
+    /// The bar for `spec` next to a plot frame `plot_h` pixels high (position still unset).
+    fn new(spec: &ColorBar, plot_h: f64) -> Self {
+        let (lo, hi) = if spec.lo.is_finite() && spec.hi.is_finite() && spec.lo < spec.hi {
+            (spec.lo, spec.hi)
+        } else {
+            let v = [spec.lo, spec.hi].into_iter().find(|v| v.is_finite());
+            axis::data_range(v.unwrap_or(0.0), v.unwrap_or(0.0), false)
+        };
+        let ticks = ((plot_h / Y_TICK_PITCH).round() as usize).clamp(3, 11);
+        let scale = axis::fixed_limits(lo, hi, ticks);
+        let tick_w = scale
+            .ticks
+            .iter()
+            .map(|t| text_width(&t.1, TICK, false))
+            .fold(0.0, f64::max);
+        let to_ticks = BAR_GAP + BAR_WIDTH + TICK_LEN + TICK_GAP;
+        let to_label = to_ticks + tick_w + LABEL_GAP;
+        BarLayout {
+            rect: Rect {
+                x0: BAR_GAP,
+                y0: 0.0,
+                x1: BAR_GAP + BAR_WIDTH,
+                y1: plot_h,
+            },
+            scale,
+            tick_left: to_ticks,
+            label_baseline: to_label + CAP * LABEL,
+            width: (to_label + (CAP + DESCENT) * LABEL).ceil(),
+        }
+    }
+
+    /// The same bar, moved right by `dx` and down by `dy`.
+    fn shifted(mut self, dx: f64, dy: f64) -> Self {
+        self.rect = Rect {
+            x0: self.rect.x0 + dx,
+            y0: self.rect.y0 + dy,
+            x1: self.rect.x1 + dx,
+            y1: self.rect.y1 + dy,
+        };
+        self.tick_left += dx;
+        self.label_baseline += dx;
+        self
+    }
+
+    /// Pixel y of `value` on the bar.
+    pub fn map(&self, value: f64) -> f64 {
+        let r = &self.rect;
+        r.y1 - (value - self.scale.lo) / (self.scale.hi - self.scale.lo) * r.h()
+    }
 }
 
 impl Layout {
@@ -119,7 +193,11 @@ impl Layout {
             }
             layout = Self::frame(fig, &bounds, Some(legend_size.0))?;
         }
-        let rect = legend::place_outside(&layout.plot, legend_size, layout.size.0);
+        let beside = Rect {
+            x1: layout.plot.x1 + layout.color_bar.as_ref().map_or(0.0, |b| b.width),
+            ..layout.plot
+        };
+        let rect = legend::place_outside(&beside, legend_size, layout.size.0);
         layout.legend = Some(LegendBox::new(rect, fig.legend.title.clone(), entries));
         Ok(layout)
     }
@@ -149,6 +227,7 @@ impl Layout {
         if plot_h < 50.0 {
             return Err("figure too small for its labels".into());
         }
+        let bar = fig.color_bar.as_ref().map(|b| BarLayout::new(b, plot_h));
         let y_ticks = ((plot_h / Y_TICK_PITCH).round() as usize).clamp(4, 11);
         let y = scale_for(&fig.y, bounds.y, Y_MARGINS, y_ticks, "y")?;
         let y_label_w = y
@@ -160,8 +239,8 @@ impl Layout {
         let right = match outside_legend {
             Some(lw) => EDGE + lw + legend::OUTSIDE_GAP,
             None => EDGE + 8.0,
-        };
-        let (x, right) = x_scale_fitting(&fig.x, bounds.x, w - left, right)?;
+        } + bar.as_ref().map_or(0.0, |b| b.width);
+        let (mut x, right) = x_scale_fitting(&fig.x, bounds.x, w - left, right)?;
         let plot = Rect {
             x0: left,
             y0: top.round(),
@@ -170,6 +249,14 @@ impl Layout {
         };
         if plot.w() < 50.0 {
             return Err("figure too narrow for its labels and legend".into());
+        }
+        let mut y = y;
+        if fig.equal_aspect {
+            let x_ticks = (plot.w() / X_TICK_PITCH).round().clamp(3.0, 15.0) as usize;
+            equalize(
+                (&mut x, fig.x.limits.is_none(), plot.w(), x_ticks),
+                (&mut y, fig.y.limits.is_none(), plot.h(), y_ticks),
+            );
         }
         Ok(Layout {
             size: (w, h),
@@ -182,6 +269,7 @@ impl Layout {
             y_tick_right: plot.x0 - TICK_LEN - TICK_GAP,
             x_label_baseline: plot.y1 + TICK_LEN + TICK_GAP + CAP * TICK + LABEL_GAP + CAP * LABEL,
             y_label_baseline: EDGE + CAP * LABEL,
+            color_bar: bar.map(|b| b.shifted(plot.x1, plot.y0)),
             legend: None,
         })
     }
@@ -207,17 +295,25 @@ impl Layout {
             .collect()
     }
 
-    /// Pixel samples along every series (lines and markers), for the legend's overlap test.
+    /// Pixel samples along every series (lines and markers) and at every note, for the
+    /// legend's overlap test.
     fn data_samples(&self, fig: &Figure) -> Vec<(f64, f64)> {
+        let notes = fig.notes.iter().map(|n| {
+            let (x, y) = self.map(n.at);
+            (x + n.offset.0, y + n.offset.1)
+        });
         fig.series
             .iter()
             .flat_map(|s| self.pixel_paths(&s.points))
             .flat_map(|path| geometry::samples(&path, 3.0))
+            .chain(notes)
             .collect()
     }
 }
 
-/// Finite data bounds of a figure, (min, max) per axis.
+/// Finite data bounds of a figure, (min, max) per axis: of the series that count for the
+/// automatic ranges (of all series if none of those has a finite point), widened to the
+/// axes' `include` values.
 struct DataBounds {
     x: (f64, f64),
     y: (f64, f64),
@@ -225,16 +321,40 @@ struct DataBounds {
 
 impl DataBounds {
     fn of(fig: &Figure) -> Option<Self> {
-        let finite = || {
+        let finite = |only_autoscaled: bool| {
             fig.series
                 .iter()
+                .filter(move |s| s.autoscale || !only_autoscaled)
                 .flat_map(|s| s.points.iter().copied())
                 .filter(|&(x, y)| x.is_finite() && y.is_finite())
         };
+        let only_autoscaled = finite(true).next().is_some();
+        let bounds = |pick: fn((f64, f64)) -> f64, include: &[f64]| {
+            axis::finite_bounds(
+                finite(only_autoscaled)
+                    .map(pick)
+                    .chain(include.iter().copied()),
+            )
+        };
+        finite(false).next()?;
         Some(DataBounds {
-            x: axis::finite_bounds(finite().map(|p| p.0))?,
-            y: axis::finite_bounds(finite().map(|p| p.1))?,
+            x: bounds(|p| p.0, &fig.x.include)?,
+            y: bounds(|p| p.1, &fig.y.include)?,
         })
+    }
+}
+
+/// Widens the automatic one of two scales about its centre so that one axis unit has the same
+/// pixel length on both. Each axis: its scale, whether it may change, its pixel length and
+/// its tick budget.
+fn equalize(x: (&mut Scale, bool, f64, usize), y: (&mut Scale, bool, f64, usize)) {
+    let per_px = |s: &Scale, px: f64| (s.hi - s.lo) / px;
+    let (ux, uy) = (per_px(x.0, x.2), per_px(y.0, y.2));
+    let (narrow, units) = if ux < uy { (x, uy) } else { (y, ux) };
+    let (scale, free, px, ticks) = narrow;
+    if free && units.is_finite() {
+        let (centre, half) = (0.5 * (scale.lo + scale.hi), 0.5 * units * px);
+        *scale = axis::fixed_limits(centre - half, centre + half, ticks);
     }
 }
 

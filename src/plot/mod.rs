@@ -28,7 +28,8 @@ pub mod tyre;
 use std::path::PathBuf;
 
 pub use figure::{
-    Axis, ColorScheme, Figure, Legend, LegendPos, Line, Marker, Rgb, Series, Shade, Style,
+    Align, Axis, ColorBar, ColorScheme, Figure, Legend, LegendPos, Line, Marker, Note, Rgb, Series,
+    Shade, ShadeAxis, Style,
 };
 pub use render::render;
 pub use tyre::{tyre_figures, TyreInfo};

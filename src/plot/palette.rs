@@ -69,13 +69,19 @@ pub(crate) fn color(scheme: ColorScheme, index: usize, count: usize) -> Rgb {
         ColorScheme::Categorical => OKABE_ITO[index % OKABE_ITO.len()],
         ColorScheme::Sequential => {
             let t = if count > 1 {
-                VIRIDIS_END * index.min(count - 1) as f64 / (count - 1) as f64
+                index.min(count - 1) as f64 / (count - 1) as f64
             } else {
                 0.0
             };
-            viridis(t)
+            ramp(t)
         }
     }
+}
+
+/// The sequential ramp at `t` ∈ [0, 1] (clamped): viridis from its dark end up to
+/// [`VIRIDIS_END`], the colours of [`ColorScheme::Sequential`] and of colour bars.
+pub(crate) fn ramp(t: f64) -> Rgb {
+    viridis(VIRIDIS_END * t.clamp(0.0, 1.0))
 }
 
 /// Viridis at `t` ∈ [0, 1], linearly interpolated between the table entries.
