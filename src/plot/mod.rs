@@ -3,7 +3,7 @@
 //! A figure is described as plain data ([`Figure`]: title, axes with units, [`Series`],
 //! shaded x-ranges, legend) and written by [`render`]; one module per figure kind builds the
 //! description from result structs (tyre curves in [`tyre`]; eigenvalue sweeps, root loci and
-//! cornering curves to come). Inside:
+//! mode shapes in [`modes`]; cornering curves to come). Inside:
 //!
 //! - `figure`: the description types;
 //! - `axis`: round tick steps and padded limits;
@@ -21,6 +21,7 @@ mod font;
 mod geometry;
 mod layout;
 mod legend;
+pub mod modes;
 mod palette;
 mod render;
 pub mod tyre;
@@ -31,10 +32,14 @@ pub use figure::{
     Align, Axis, ColorBar, ColorScheme, Figure, Legend, LegendPos, Line, Marker, Note, Rgb, Series,
     Shade, ShadeAxis, Style,
 };
+pub use modes::{
+    sweep_figures, write_sweep_figures, ModeCurve, ModePoint, ModeShape, ShapeComponent,
+};
 pub use render::render;
 pub use tyre::{tyre_figures, TyreInfo};
 
-/// Why a figure could not be written. Every variant names the file (or directory) concerned.
+/// Why a figure could not be made or written. Every variant names the file (or directory)
+/// concerned, except [`PlotError::NoModes`], which is raised before any file is named.
 #[derive(Debug, thiserror::Error)]
 pub enum PlotError {
     /// No series has a single finite point.
@@ -66,6 +71,14 @@ pub enum PlotError {
         path: PathBuf,
         /// The backend's message.
         message: String,
+    },
+    /// An eigenvalue sweep has no mode curve with a finite point: nothing to plot.
+    #[error(
+        "{vehicle}: nothing to plot: no mode curve has a point with a finite speed and eigenvalue"
+    )]
+    NoModes {
+        /// The vehicle named in the figure titles.
+        vehicle: String,
     },
     /// The embedded font could not be loaded (a build problem, not a user one).
     #[error("{}: the embedded DejaVu Sans font could not be loaded", path.display())]
