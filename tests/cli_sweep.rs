@@ -327,24 +327,35 @@ fn light_motorcycle_shows_the_trends_of_seed_003() {
         "weave damping peaks inside: {decay:?}"
     );
 
-    // Wobble oscillates at 6–8 Hz at the low end and its frequency falls from there.
+    // Two wobble modes oscillate at the low end, both frequencies falling from there; the
+    // rear wobble's is within seed 003's 6–8 Hz (the front wobble's is not: docs/seed-003.md).
     let wobble = mode_track(&sweep, "wobble");
-    assert_eq!(wobble.len(), 29);
-    let f0 = hz(&wobble[0].1);
-    assert!((6.0..=8.0).contains(&f0), "wobble at 7 m/s: {f0} Hz");
-    assert!(hz(&wobble[6].1) < f0, "wobble frequency falls at low speed");
-
-    // Rear wobble is heavily damped and stops oscillating within the range.
     let rear = mode_track(&sweep, "rear-wobble");
-    let oscillating: Vec<f64> = rear
-        .iter()
-        .filter(|(_, l)| l.im > 0.0)
-        .map(|(v, _)| *v)
-        .collect();
-    assert!(!oscillating.is_empty(), "{rear:?}");
+    for (name, track) in [("wobble", &wobble), ("rear-wobble", &rear)] {
+        assert_eq!(track[0].0, 7.0, "{name} at 7 m/s");
+        assert!(
+            track[0].1.im > 0.0 && track[4].1.im > 0.0,
+            "{name} oscillates"
+        );
+        assert!(
+            hz(&track[4].1) < hz(&track[0].1),
+            "{name} frequency falls at low speed"
+        );
+    }
+    let f0 = hz(&rear[0].1);
+    assert!((6.0..=8.0).contains(&f0), "rear wobble at 7 m/s: {f0} Hz");
+
+    // The rear wobble's damping grows strongly until it stops oscillating within the range.
+    let oscillating: Vec<&(f64, Complex<f64>)> = rear.iter().filter(|(_, l)| l.im > 0.0).collect();
     let last = oscillating.last().unwrap();
-    assert!(*last < 21.0, "rear wobble stops oscillating before 21 m/s");
-    assert!(rear.iter().all(|(_, l)| l.re < -20.0));
+    assert!(
+        last.0 < 21.0,
+        "rear wobble stops oscillating before 21 m/s: {rear:?}"
+    );
+    assert!(
+        last.1.re < 2.0 * rear[0].1.re,
+        "damping grows strongly: {rear:?}"
+    );
 
     // Bounce and pitch: frequencies nearly constant (within 2 %).
     for mode in ["bounce", "pitch"] {

@@ -116,6 +116,7 @@ fn shapes() -> Vec<ModeShape> {
             real: -2.9,
             imag: TAU * 2.04,
             reference: "steer".to_string(),
+            amplitude_units: "rad per rad".to_string(),
             components: vec![
                 component("steer", 1.0, 0.0),
                 component("roll", 1.8, -140.0),
@@ -129,6 +130,7 @@ fn shapes() -> Vec<ModeShape> {
             real: -3.3,
             imag: TAU * 5.4,
             reference: "steer".to_string(),
+            amplitude_units: "rad per rad".to_string(),
             components: vec![
                 component("steer", 1.0, 0.0),
                 component("roll", 0.08, 150.0),

@@ -19,10 +19,17 @@
 //!
 //! # Names
 //!
-//! Each root gets a name and confidence from [`classify`]; a branch takes the name with the
-//! largest summed confidence along it. A name only one mode may carry ([`ModeName::is_unique`])
-//! that two overlapping branches both take stays with the larger sum; the other takes its next
-//! best name not in use, else `other`. Every root then carries its branch's name.
+//! Each root gets a name and confidence from its shape alone ([`classify`]). The name a root
+//! carries is the one with the largest summed confidence over a window of ±[`NAME_WINDOW`]
+//! speeds along its branch (so a single ambiguous shape does not flicker), and at each speed a
+//! name only one mode may carry ([`ModeName::is_unique`]) that two roots both take stays with
+//! the larger sum; the other takes its next candidate free at that speed, else `other`.
+//!
+//! Names thus follow the shape, branches the eigenvalue: through a crossing of two modes of
+//! different shapes both keep their names and branches; where two modes veer (an avoided
+//! crossing, in which the shapes are exchanged between the two eigenvalue curves) the names
+//! change branch with the shapes. Names do not depend on the speed range swept beyond the
+//! window. [`Sweep::branches`] gives each branch the name it carries at most of its speeds.
 //!
 //! # Critical speeds
 //!
@@ -157,7 +164,7 @@ pub struct CriticalSpeed {
 pub struct Sweep {
     /// The points, by increasing speed.
     pub points: Vec<SpeedPoint>,
-    /// Name of each branch (index = [`Root::branch`]).
+    /// The name each branch carries at most of its speeds (index = [`Root::branch`]).
     pub branches: Vec<ModeName>,
     /// Critical speeds, by increasing speed.
     pub critical: Vec<CriticalSpeed>,
@@ -191,7 +198,7 @@ pub fn sweep<M: SpeedModel>(
         .collect::<Result<_, _>>()?;
     let (mut points, warms): (Vec<SpeedPoint>, Vec<M::Warm>) = chunks.into_iter().flatten().unzip();
     let branches = track(&mut points);
-    let critical = critical_speeds(model, &points, &warms, &branches)?;
+    let critical = critical_speeds(model, &points, &warms)?;
     Ok(Sweep {
         points,
         branches,
@@ -200,7 +207,7 @@ pub fn sweep<M: SpeedModel>(
 }
 
 /// Links the roots of neighbouring points into branches and settles the names (see the module
-/// docs); returns each branch's name.
+/// docs); returns the name each branch carries at most of its speeds.
 pub fn track(points: &mut [SpeedPoint]) -> Vec<ModeName> {
     let mut next_branch = 0;
     for k in 0..points.len() {
@@ -234,77 +241,123 @@ pub fn track(points: &mut [SpeedPoint]) -> Vec<ModeName> {
             next_branch += 1;
         }
     }
-    let names = settle_names(points, next_branch);
-    for p in points.iter_mut() {
-        for r in &mut p.roots {
-            r.name = names[r.branch];
-        }
-    }
-    names
+    settle_names(points, next_branch);
+    branch_names(points, next_branch)
 }
 
-/// The name of each of `count` branches (see the module docs).
-fn settle_names(points: &[SpeedPoint], count: usize) -> Vec<ModeName> {
-    // votes[b][name] = summed confidence; span[b] = (first, last) point index
-    let mut votes = vec![[0.0_f64; ModeName::ALL.len()]; count];
-    let mut span = vec![(usize::MAX, 0_usize); count];
+/// Half-width (points) of the window along a branch over which the shape names are pooled.
+pub const NAME_WINDOW: usize = 2;
+
+/// Sets every root's name (see the module docs): the name with the largest summed confidence
+/// over the root's window of its branch, then at each speed a unique name claimed twice stays
+/// with the larger sum and the other root takes its next name free at that speed, else `other`.
+fn settle_names(points: &mut [SpeedPoint], count: usize) {
+    // the (point, root) indices of each branch, by speed
+    let mut members: Vec<Vec<(usize, usize)>> = vec![Vec::new(); count];
     for (k, p) in points.iter().enumerate() {
-        for r in &p.roots {
-            let slot = ModeName::ALL
-                .iter()
-                .position(|n| *n == r.guess.0)
-                .unwrap_or(10);
-            votes[r.branch][slot] += r.guess.1.max(1e-6);
-            span[r.branch].0 = span[r.branch].0.min(k);
-            span[r.branch].1 = span[r.branch].1.max(k);
+        for (j, r) in p.roots.iter().enumerate() {
+            members[r.branch].push((k, j));
         }
     }
-    let ranked = |b: usize| -> Vec<(ModeName, f64)> {
-        let mut v: Vec<(ModeName, f64)> = ModeName::ALL
-            .iter()
-            .zip(votes[b])
-            .filter(|(_, s)| *s > 0.0)
-            .map(|(n, s)| (*n, s))
-            .collect();
-        v.sort_by(|a, b| b.1.total_cmp(&a.1));
-        v
-    };
-    let overlap = |a: usize, b: usize| span[a].0 <= span[b].1 && span[b].0 <= span[a].1;
-    let mut names = vec![ModeName::Other; count];
-    // Strongest claims first, so a weaker branch yields a unique name.
-    let mut claims: Vec<(f64, usize, ModeName)> = (0..count)
-        .flat_map(|b| ranked(b).into_iter().map(move |(n, s)| (s, b, n)))
+    // ranked[k][j]: the pooled (name, score) candidates of root j at point k, best first
+    let mut ranked: Vec<Vec<Vec<(ModeName, f64)>>> = points
+        .iter()
+        .map(|p| vec![Vec::new(); p.roots.len()])
         .collect();
-    claims.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-    let mut named = vec![false; count];
-    for (_, b, name) in claims {
-        if named[b] {
-            continue;
-        }
-        let taken = name.is_unique()
-            && (0..count).any(|o| o != b && named[o] && names[o] == name && overlap(o, b));
-        if !taken {
-            names[b] = name;
-            named[b] = true;
+    for branch in &members {
+        for (pos, &(k, j)) in branch.iter().enumerate() {
+            let window =
+                &branch[pos.saturating_sub(NAME_WINDOW)..(pos + NAME_WINDOW + 1).min(branch.len())];
+            let mut score = [0.0_f64; ModeName::ALL.len()];
+            for &(kk, jj) in window {
+                let (name, confidence) = points[kk].roots[jj].guess;
+                score[slot(name)] += confidence.max(1e-6);
+            }
+            let mut candidates: Vec<(ModeName, f64)> = ModeName::ALL
+                .iter()
+                .zip(score)
+                .filter(|(_, s)| *s > 0.0)
+                .map(|(n, s)| (*n, s))
+                .collect();
+            // best first; ties go to the root's own guess, then to the name order
+            let own = points[k].roots[j].guess.0;
+            candidates.sort_by(|a, b| {
+                b.1.total_cmp(&a.1)
+                    .then((b.0 == own).cmp(&(a.0 == own)))
+                    .then(a.0.cmp(&b.0))
+            });
+            ranked[k][j] = candidates;
         }
     }
-    names
+    for (p, ranked) in points.iter_mut().zip(&ranked) {
+        let mut claims: Vec<(f64, usize, usize, ModeName)> = ranked
+            .iter()
+            .enumerate()
+            .flat_map(|(j, c)| {
+                c.iter()
+                    .enumerate()
+                    .map(move |(rank, (n, s))| (*s, rank, j, *n))
+            })
+            .collect();
+        // strongest claims first; at equal strength a root's better-ranked name first
+        claims.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+        let mut named = vec![false; p.roots.len()];
+        let mut taken: Vec<ModeName> = Vec::new();
+        for (_, _, j, name) in claims {
+            if named[j] || (name.is_unique() && taken.contains(&name)) {
+                continue;
+            }
+            p.roots[j].name = name;
+            named[j] = true;
+            taken.push(name);
+        }
+        for (r, named) in p.roots.iter_mut().zip(named) {
+            if !named {
+                r.name = ModeName::Other;
+            }
+        }
+    }
 }
 
-/// The critical speeds of the uniquely named branches (see the module docs).
+fn slot(name: ModeName) -> usize {
+    ModeName::ALL
+        .iter()
+        .position(|n| *n == name)
+        .expect("every name is in ALL")
+}
+
+/// The name each branch carries at most of its speeds.
+fn branch_names(points: &[SpeedPoint], count: usize) -> Vec<ModeName> {
+    let mut tally = vec![[0_usize; ModeName::ALL.len()]; count];
+    for p in points {
+        for r in &p.roots {
+            tally[r.branch][slot(r.name)] += 1;
+        }
+    }
+    tally
+        .iter()
+        .map(|t| {
+            let best = (0..t.len())
+                .max_by_key(|&i| (t[i], usize::MAX - i))
+                .unwrap_or(10);
+            ModeName::ALL[best]
+        })
+        .collect()
+}
+
+/// The critical speeds of the uniquely named modes (see the module docs).
 fn critical_speeds<M: SpeedModel>(
     model: &M,
     points: &[SpeedPoint],
     warms: &[M::Warm],
-    names: &[ModeName],
 ) -> Result<Vec<CriticalSpeed>, SweepError<M::Error>> {
     let mut found = Vec::new();
     for k in 1..points.len() {
         for left in &points[k - 1].roots {
-            if !names[left.branch].is_unique() {
-                continue;
-            }
             let Some(right) = points[k].roots.iter().find(|r| r.branch == left.branch) else {
+                continue;
+            };
+            let Some(mode) = [left.name, right.name].into_iter().find(|n| n.is_unique()) else {
                 continue;
             };
             let (a, b) = (left.value.re, right.value.re);
@@ -314,7 +367,7 @@ fn critical_speeds<M: SpeedModel>(
             let ends = [(points[k - 1].speed, left), (points[k].speed, right)];
             let crossing = refine(model, ends, [&warms[k - 1], &warms[k]])?;
             found.push(CriticalSpeed {
-                mode: names[left.branch],
+                mode,
                 speed: crossing.0,
                 unstable_above: b > 0.0,
                 frequency_hz: crossing.1,

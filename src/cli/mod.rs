@@ -5,6 +5,7 @@ mod files;
 mod modes_cmd;
 mod output;
 mod sweep_cmd;
+mod sweep_plot;
 mod trim_cmd;
 mod tyre_cmd;
 mod vehicle_analysis;

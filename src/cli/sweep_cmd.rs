@@ -35,6 +35,15 @@ pub struct SweepArgs {
     /// `speed,mode,real,imag,frequency_hz,damping_ratio` (m/s, -, 1/s, rad/s, Hz, -).
     #[arg(long, value_name = "OUT.csv")]
     csv: Option<PathBuf>,
+    /// Write the figures (PNG and SVG) into this directory: frequency, real parts (out-of-plane
+    /// and in-plane), damping ratio and root locus over speed, and a phasor diagram per named
+    /// mode at `--shape-speed`.
+    #[arg(long, value_name = "DIR")]
+    plot: Option<PathBuf>,
+    /// Speed (m/s) of the mode-shape phasor diagrams: the swept speed nearest to it
+    /// [default: the middle of the range].
+    #[arg(long)]
+    shape_speed: Option<f64>,
     /// Print the whole sweep as JSON instead of the summary.
     #[arg(long)]
     json: bool,
@@ -120,6 +129,14 @@ pub fn run(args: SweepArgs) -> Result<(), Failure> {
     if let Some(path) = &args.csv {
         write_replacing(path, |tmp| write_csv(&result, tmp)).map_err(Failure::analysis)?;
     }
+    let mut figures = Vec::new();
+    if let Some(dir) = &args.plot {
+        let at = args
+            .shape_speed
+            .unwrap_or_else(|| 0.5 * (speeds_min(&speeds) + speeds_max(&speeds)));
+        figures =
+            super::sweep_plot::write(dir, &loaded.name, &result, at).map_err(Failure::analysis)?;
+    }
     if args.json {
         let text =
             serde_json::to_string_pretty(&json(&loaded, &result)).map_err(Failure::analysis)?;
@@ -130,8 +147,23 @@ pub fn run(args: SweepArgs) -> Result<(), Failure> {
             let rows: usize = result.points.iter().map(|p| p.roots.len()).sum();
             say!("wrote {} ({rows} eigenvalue rows)", path.display());
         }
+        if let Some(dir) = &args.plot {
+            say!(
+                "wrote {} figure files into {}",
+                figures.len(),
+                dir.display()
+            );
+        }
     }
     Ok(())
+}
+
+fn speeds_min(speeds: &[f64]) -> f64 {
+    speeds.iter().copied().fold(f64::INFINITY, f64::min)
+}
+
+fn speeds_max(speeds: &[f64]) -> f64 {
+    speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max)
 }
 
 /// The sweep with a progress bar on a terminal.

@@ -65,6 +65,9 @@ pub struct ModeShape {
     pub imag: f64,
     /// The coordinate the others are relative to, e.g. `"steer"` or `"roll"`.
     pub reference: String,
+    /// What the relative amplitudes are in, for the subtitle (e.g. "angles in rad, lengths
+    /// per wheelbase").
+    pub amplitude_units: String,
     /// One entry per coordinate shown, the reference included (magnitude 1, phase 0).
     pub components: Vec<ShapeComponent>,
 }
@@ -74,8 +77,8 @@ pub struct ModeShape {
 pub struct ShapeComponent {
     /// Coordinate name, e.g. `"roll"`, `"steer"`, `"yaw"`, `"lateral"`.
     pub coordinate: String,
-    /// Amplitude relative to the reference's, in SI units of the coordinate per SI unit of the
-    /// reference (rad/rad, m/rad); the reference itself is 1.
+    /// Amplitude relative to the reference's (units as [`ModeShape::amplitude_units`] says);
+    /// the reference itself is 1.
     pub magnitude: f64,
     /// Phase relative to the reference (deg); positive leads the reference.
     pub phase_deg: f64,
@@ -596,10 +599,10 @@ pub fn shape_figure(vehicle: &str, shape: &ModeShape) -> Option<Figure> {
         format!("90° ahead of {reference} (relative amplitude)"),
     )
     .with_subtitle(format!(
-        "λ = {} ± {}j 1/s; amplitudes relative to {reference} (SI units per SI unit of \
-         {reference}); dotted: unit circle",
+        "λ = {} ± {}j 1/s; amplitudes relative to {reference} ({}); dotted: unit circle",
         number(shape.real, 3),
-        number(omega, 3)
+        number(omega, 3),
+        shape.amplitude_units
     ))
     .with_equal_aspect()
     .with_legend(LegendPos::Best, None);
@@ -720,6 +723,7 @@ mod tests {
             real: -1.0,
             imag: 10.0,
             reference: "steer".to_string(),
+            amplitude_units: "rad/rad".to_string(),
             components: Vec::new(),
         };
         let shapes = [
