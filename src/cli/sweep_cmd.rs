@@ -272,17 +272,18 @@ fn summary(loaded: &Loaded, sweep: &Sweep, seconds: f64, threads: usize) {
         "real part (1/s) first/max/last",
         "min ζ"
     );
-    for (branch, name) in sweep.branches.iter().enumerate() {
+    for name in ModeName::ALL {
         if matches!(name, ModeName::Other | ModeName::TyreLag) {
             continue;
         }
+        // the mode at each speed (the first, for a name several roots may carry)
         let roots: Vec<(f64, &Root)> = sweep
             .points
             .iter()
             .filter_map(|p| {
                 p.roots
                     .iter()
-                    .find(|r| r.branch == branch)
+                    .find(|r| r.name == name)
                     .map(|r| (p.speed, r))
             })
             .collect();
