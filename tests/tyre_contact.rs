@@ -905,3 +905,73 @@ fn evaluate_uses_the_lagged_slips() {
     close(c.output.fy, free.output.fy, 1e-9, "settled Fy");
     close(c.relaxation_rates.tan_alpha, 0.0, 1e-9, "settled rate");
 }
+
+/// `Tyre::rolling_and_relaxation_mounted`, which `contact::evaluate` takes Re and the relaxation
+/// lengths from, gives exactly the `re`, `sigma_kappa`, `sigma_alpha` of the full evaluation at
+/// the same input: every family (the MFeval reference files and the shipped motorcycle files),
+/// both sides, with and without turn slip, over load, slips, camber, speed and spin (given and
+/// iterated).
+#[test]
+fn rolling_and_relaxation_equal_the_full_evaluation() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files: Vec<PathBuf> = ["52", "61", "62"]
+        .iter()
+        .map(|v| {
+            root.join(format!(
+                "../shared/reference/mfeval/MagicFormula{v}_Parameters.tir"
+            ))
+        })
+        .collect();
+    files.extend(
+        std::fs::read_dir(root.join("tyres"))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "tir")),
+    );
+    let mut checked = 0;
+    for file in &files {
+        let tyre = Tyre::read(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+        for turn_slip in [false, true] {
+            let opts = EvalOptions {
+                turn_slip,
+                ..EvalOptions::default()
+            };
+            for side in [MountedSide::Left, MountedSide::Right] {
+                for (fz, kappa, alpha, gamma, vx, omega, phit) in [
+                    (0.0, 0.0, 0.0, 0.0, 15.0, Some(50.0), 0.0),
+                    (1500.0, 0.05, -0.1, 0.4, 15.0, Some(48.0), 0.2),
+                    (3000.0, -0.3, 0.2, -0.6, 30.0, None, -0.5),
+                    (800.0, 0.0, 0.05, 0.1, 0.4, Some(1.2), 1.0),
+                    (5000.0, 0.9, -0.3, 0.0, -5.0, Some(0.0), 0.0),
+                ] {
+                    let input = wobble::tyre::SlipInput {
+                        fz,
+                        kappa,
+                        alpha,
+                        gamma,
+                        vx,
+                        pressure: None,
+                        phit,
+                        omega,
+                    };
+                    let full = tyre.evaluate_mounted(side, &input, &opts);
+                    let short = tyre.rolling_and_relaxation_mounted(side, &input, &opts);
+                    let what = format!("{} at {input:?}, {opts:?}, {side:?}", file.display());
+                    assert_eq!(short.re.to_bits(), full.re.to_bits(), "Re of {what}");
+                    assert_eq!(
+                        short.sigma_kappa.to_bits(),
+                        full.sigma_kappa.to_bits(),
+                        "σκ of {what}"
+                    );
+                    assert_eq!(
+                        short.sigma_alpha.to_bits(),
+                        full.sigma_alpha.to_bits(),
+                        "σα of {what}"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked >= 60, "only {checked} cases");
+}

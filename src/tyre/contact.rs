@@ -281,8 +281,9 @@ pub struct TyreContact {
 /// the wrench.
 ///
 /// Re and the relaxation lengths do not depend on κ and α when the spin is given, so they come
-/// from a first evaluation at κ = 0 (about 1 µs); the second, at the slips, gives the forces.
-/// The relaxation rates use the instantaneous slips and the lengths at this load. Off the road
+/// from [`Tyre::rolling_and_relaxation_mounted`] at κ = 0 and the instantaneous α (the Magic
+/// Formula's input processing only); the one full evaluation, at the (lagged) slips, gives the
+/// forces. The relaxation rates use the instantaneous slips and the lengths of that evaluation. Off the road
 /// (Fz = 0) the wrench is zero and so are the relaxation rates (the Magic Formula's lengths
 /// vanish with the load).
 pub fn evaluate(
@@ -301,18 +302,18 @@ pub fn evaluate(
         p.vertical_stiffness,
         p.vertical_damping,
     );
-    // Re(Fz, Ω) and σκ, σα depend on load, spin, camber and pressure, not on κ and α: one
-    // evaluation at κ = 0 gives them, the second the forces at the (lagged) slips.
+    // Re(Fz, Ω) and σκ, σα depend on load, spin, camber and pressure, not on κ and α: take them
+    // at κ = 0, then evaluate the forces at the (lagged) slips.
     let provisional = SlipInput {
         kappa: 0.0,
         ..kinematics
             .slips(torus.unloaded_radius, &opts.slip)
             .input(fz, opts.pressure)
     };
-    let first = tyre.evaluate_mounted(opts.side, &provisional, &opts.eval);
-    let slips = kinematics.slips(first.re, &opts.slip);
+    let rolling = tyre.rolling_and_relaxation_mounted(opts.side, &provisional, &opts.eval);
+    let slips = kinematics.slips(rolling.re, &opts.slip);
     let used = match relaxation {
-        Some(state) => slips.lagged(state, &RelaxationLengths::from_output(&first)),
+        Some(state) => slips.lagged(state, &RelaxationLengths::from_rolling(&rolling)),
         None => slips,
     };
     let output = tyre.evaluate_mounted(opts.side, &used.input(fz, opts.pressure), &opts.eval);

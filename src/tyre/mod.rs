@@ -11,4 +11,4 @@ pub mod units;
 
 pub use model::{MountedSide, Tyre};
 pub use params::{Family, MfParams, TyreProperties, TyreSide};
-pub use slip::{EvalOptions, SlipInput, TyreOutput};
+pub use slip::{EvalOptions, RollingRelaxation, SlipInput, TyreOutput};

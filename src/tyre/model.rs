@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use super::params::{TyreProperties, TyreSide};
-use super::slip::{EvalOptions, SlipInput, TyreOutput};
+use super::slip::{EvalOptions, RollingRelaxation, SlipInput, TyreOutput};
 use super::tir::TirError;
 
 /// The side of a vehicle a tyre is mounted on.
@@ -56,18 +56,8 @@ impl Tyre {
         input: &SlipInput,
         opts: &EvalOptions,
     ) -> TyreOutput {
-        let mirrored = matches!(
-            (self.props.side, side),
-            (TyreSide::Left, MountedSide::Right) | (TyreSide::Right, MountedSide::Left)
-        );
-        if !mirrored {
+        let Some(image) = self.mirrored_input(side, input) else {
             return self.evaluate(input, opts);
-        }
-        let image = SlipInput {
-            alpha: -input.alpha,
-            gamma: -input.gamma,
-            phit: -input.phit,
-            ..*input
         };
         let mut out = self.evaluate(&image, opts);
         for x in [
@@ -81,5 +71,33 @@ impl Tyre {
             *x = -*x;
         }
         out
+    }
+
+    /// The effective rolling radius and relaxation lengths of [`Tyre::evaluate_mounted`] at the
+    /// same arguments, without the forces and moments
+    /// ([`rolling_and_relaxation`](super::mf::rolling_and_relaxation)); none of them changes sign
+    /// in the mirror image.
+    pub fn rolling_and_relaxation_mounted(
+        &self,
+        side: MountedSide,
+        input: &SlipInput,
+        opts: &EvalOptions,
+    ) -> RollingRelaxation {
+        let image = self.mirrored_input(side, input);
+        super::mf::rolling_and_relaxation(&self.props, image.as_ref().unwrap_or(input), opts)
+    }
+
+    /// The input at (−α, −γ, −φt) if the file is for the other side than `side`, else `None`.
+    fn mirrored_input(&self, side: MountedSide, input: &SlipInput) -> Option<SlipInput> {
+        let mirrored = matches!(
+            (self.props.side, side),
+            (TyreSide::Left, MountedSide::Right) | (TyreSide::Right, MountedSide::Left)
+        );
+        mirrored.then(|| SlipInput {
+            alpha: -input.alpha,
+            gamma: -input.gamma,
+            phit: -input.phit,
+            ..*input
+        })
     }
 }

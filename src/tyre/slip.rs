@@ -65,6 +65,18 @@ impl Default for EvalOptions {
     }
 }
 
+/// The effective rolling radius and relaxation lengths at one operating point, as in
+/// [`TyreOutput`] (from [`crate::tyre::mf::rolling_and_relaxation`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RollingRelaxation {
+    /// Effective rolling radius Re (m).
+    pub re: f64,
+    /// Longitudinal relaxation length σκ (m).
+    pub sigma_kappa: f64,
+    /// Lateral relaxation length σα (m).
+    pub sigma_alpha: f64,
+}
+
 /// Forces, moments and characteristics at one operating point (ISO-W, SI).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct TyreOutput {

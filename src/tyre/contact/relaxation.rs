@@ -1,7 +1,7 @@
 //! First-order relaxation of κ and tan α (item 4 of the module docs).
 
 use super::Slips;
-use crate::tyre::slip::TyreOutput;
+use crate::tyre::slip::{RollingRelaxation, TyreOutput};
 
 /// Relaxation lengths at or below this (m) mean no lag.
 const SIGMA_MIN: f64 = 1e-6;
@@ -27,6 +27,14 @@ impl RelaxationLengths {
         RelaxationLengths {
             sigma_kappa: out.sigma_kappa,
             sigma_alpha: out.sigma_alpha,
+        }
+    }
+
+    /// The lengths of a [`RollingRelaxation`] (`sigma_kappa`, `sigma_alpha`).
+    pub fn from_rolling(r: &RollingRelaxation) -> Self {
+        RelaxationLengths {
+            sigma_kappa: r.sigma_kappa,
+            sigma_alpha: r.sigma_alpha,
         }
     }
 

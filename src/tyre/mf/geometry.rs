@@ -278,7 +278,8 @@ pub(crate) struct Relaxation {
 }
 
 /// Relaxation lengths at load `fz` (N, after limits), camber `gamma` (rad) and pressure
-/// increment `dpi`, from the slip stiffnesses `kxk` (N) and `kya` (N/rad).
+/// increment `dpi`; `stiffnesses` gives the slip stiffnesses (Kxκ (N), Kyα (N/rad)) and is
+/// called only where the lengths depend on them.
 ///
 /// MF 6.1/6.2: σ = |K/C| (paper (19)) with the carcass stiffnesses of paper (17)–(18); 0 when
 /// the file gives no carcass stiffness. MF 5.2: σκ = (PTX1 + PTX2·dfz)·exp(−PTX3·dfz)·λσκ·R0·
@@ -291,8 +292,7 @@ pub(crate) fn relaxation(
     fz: f64,
     gamma: f64,
     dpi: f64,
-    kxk: f64,
-    kya: f64,
+    stiffnesses: impl FnOnce() -> (f64, f64),
 ) -> Relaxation {
     let fz0p = p.lfzo * p.fnomin;
     let dfz = (fz - fz0p) / fz0p;
@@ -312,6 +312,7 @@ pub(crate) fn relaxation(
             * p.lsgal;
         (sx, sy)
     } else {
+        let (kxk, kya) = stiffnesses();
         (ratio_or_zero(kxk, cx).abs(), ratio_or_zero(kya, cy).abs())
     };
     Relaxation {

@@ -67,14 +67,7 @@ pub(crate) fn pure_lateral_mf(p: &MfParams, s: &State, gamma_star: f64) -> PureL
     let (zeta0, zeta2, zeta3) = (spin.zeta0, spin.zeta2, spin.zeta3);
     let g2 = gamma_star * gamma_star;
 
-    // Cornering stiffness (4.E25) (PKY4 = 2 gives the PAC2002 form).
-    let kya = p.pky1
-        * fz0p
-        * (1.0 + p.ppy1 * dpi)
-        * (1.0 - p.pky3 * gamma_star.abs())
-        * (p.pky4 * atan_ratio(fz / fz0p, (p.pky2 + p.pky5 * g2) * (1.0 + p.ppy2 * dpi))).sin()
-        * zeta3
-        * p.lky;
+    let kya = cornering_stiffness(p, s, gamma_star);
     let svyg = fz * (p.pvy3 + p.pvy4 * dfz) * gamma_star * p.lkyc * b.lmuy_prime * zeta2; // (4.E28)
 
     // Camber stiffness at zero slip and camber, Kyγ0.
@@ -138,6 +131,26 @@ pub(crate) fn pure_lateral_mf(p: &MfParams, s: &State, gamma_star: f64) -> PureL
         dy,
     }
     .finished(s)
+}
+
+/// Cornering stiffness Kyα (N/rad) of the MF 5.2 / 6.1 / 6.2 pure lateral force at camber
+/// measure `gamma_star` (4.E25) (PKY4 = 2 gives the PAC2002 form): it depends on Fz, dpi, γ* and
+/// the turn-slip factor ζ3 of `s`, not on κ or α directly.
+#[inline]
+pub(crate) fn cornering_stiffness(p: &MfParams, s: &State, gamma_star: f64) -> f64 {
+    let (dpi, fz0p) = (s.basic.dpi, s.basic.fz0_prime);
+    p.pky1
+        * fz0p
+        * (1.0 + p.ppy1 * dpi)
+        * (1.0 - p.pky3 * gamma_star.abs())
+        * (p.pky4
+            * atan_ratio(
+                s.op.fz / fz0p,
+                (p.pky2 + p.pky5 * gamma_star * gamma_star) * (1.0 + p.ppy2 * dpi),
+            ))
+        .sin()
+        * s.spin.zeta3
+        * p.lky
 }
 
 /// Combined-slip weight Gyκ (4.E59): Fy = Gyκ·Fy0 + SVyκ (4.E58).

@@ -37,11 +37,7 @@ pub(crate) fn pure_longitudinal(p: &MfParams, s: &State) -> PureLongitudinal {
         mux = 0.0;
     }
     let dx = mux * fz * zeta1; // (4.E12), > 0
-    let kxk = fz
-        * (p.pkx1 + p.pkx2 * dfz)
-        * (p.pkx3 * dfz).exp()
-        * (1.0 + p.ppx1 * dpi + p.ppx2 * dpi * dpi)
-        * p.lkx; // (4.E15)
+    let kxk = slip_stiffness(p, s);
     let bx = kxk / (cx * dx + EPSILON * sign1(dx)); // (4.E16)
     let mut shx = (p.phx1 + p.phx2 * dfz) * p.lhx; // (4.E17)
     let mut svx = fz * (p.pvx1 + p.pvx2 * dfz) * p.lvx * s.basic.lmux_prime * zeta1; // (4.E18)
@@ -57,6 +53,18 @@ pub(crate) fn pure_longitudinal(p: &MfParams, s: &State) -> PureLongitudinal {
         fx0 = -fx0; // backward running: the force opposes the slip velocity
     }
     PureLongitudinal { fx0, mux, kxk }
+}
+
+/// Longitudinal slip stiffness Kxκ (N) at the operating point of `s` (4.E15): it depends on
+/// Fz, dfz and dpi only, not on the slips.
+#[inline]
+pub(crate) fn slip_stiffness(p: &MfParams, s: &State) -> f64 {
+    let (dfz, dpi) = (s.basic.dfz, s.basic.dpi);
+    s.op.fz
+        * (p.pkx1 + p.pkx2 * dfz)
+        * (p.pkx3 * dfz).exp()
+        * (1.0 + p.ppx1 * dpi + p.ppx2 * dpi * dpi)
+        * p.lkx // (4.E15)
 }
 
 /// Combined-slip weight Gxα (4.E51): Fx = Gxα·Fx0 (4.E50).

@@ -35,7 +35,7 @@ use self::lateral::PureLateral;
 use self::turn_slip::Spin;
 use crate::tyre::mc;
 use crate::tyre::params::{Family, MfParams, TyreProperties};
-use crate::tyre::slip::{EvalOptions, SlipInput, TyreOutput};
+use crate::tyre::slip::{EvalOptions, RollingRelaxation, SlipInput, TyreOutput};
 
 /// Which version's equations to use where MF 5.2 and MF 6.1/6.2 differ.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -300,6 +300,33 @@ pub fn evaluate_mfeval(
     evaluate_family(props, input, opts, opts.limits)
 }
 
+/// The effective rolling radius Re and the relaxation lengths σκ, σα that [`evaluate`] gives at
+/// `input`, without the force and moment equations (input processing and, for MF 6.1/6.2, the
+/// slip stiffnesses only).
+///
+/// They depend on the load, the wheel speed (given, or iterated with κ), camber and pressure;
+/// not on the slips, except through the turn-slip factor ζ3 of an MF 6.1/6.2 Kyα with turn slip
+/// on. Equal to the fields of `evaluate(props, input, opts)`: the same functions compute them.
+pub fn rolling_and_relaxation(
+    props: &TyreProperties,
+    input: &SlipInput,
+    opts: &EvalOptions,
+) -> RollingRelaxation {
+    let p = &props.params;
+    let s = prepare(props, input, opts, Equations::of(props.family), true);
+    let relax = relaxation(p, &s, || {
+        (
+            longitudinal::slip_stiffness(p, &s),
+            lateral::cornering_stiffness(p, &s, s.basic.gamma_star),
+        )
+    });
+    RollingRelaxation {
+        re: s.op.re,
+        sigma_kappa: relax.sigma_kappa,
+        sigma_alpha: relax.sigma_alpha,
+    }
+}
+
 #[inline]
 fn evaluate_family(
     props: &TyreProperties,
@@ -412,19 +439,7 @@ where
         geometry::radius_61(p, &radius_inputs)
     };
     let (a, b) = geometry::contact_patch(p, s.switches.mf52, s.op.fz_unlimited, s.basic.dpi);
-    let mut relax = geometry::relaxation(
-        p,
-        s.switches.mf52,
-        s.op.fz,
-        s.op.gamma,
-        s.basic.dpi,
-        lon.kxk,
-        lat.kya,
-    );
-    if s.switches.motorcycle {
-        // PTY2/PTY3 mean other things in the motorcycle family (and PKY3 is not a camber term).
-        relax.sigma_alpha = mc::lateral_relaxation_length(p, s.op.fz);
-    }
+    let relax = relaxation(p, &s, || (lon.kxk, lat.kya));
 
     TyreOutput {
         fx,
@@ -458,4 +473,27 @@ where
         kappa: s.op.kappa,
         gamma: s.op.gamma,
     }
+}
+
+/// Carcass stiffnesses and relaxation lengths at the operating point of `s`, the family's
+/// forms; `stiffnesses` gives (Kxκ (N), Kyα (N/rad)), called only by MF 6.1/6.2 (σ = |K/C|).
+#[inline]
+fn relaxation(
+    p: &MfParams,
+    s: &State,
+    stiffnesses: impl FnOnce() -> (f64, f64),
+) -> geometry::Relaxation {
+    let mut relax = geometry::relaxation(
+        p,
+        s.switches.mf52,
+        s.op.fz,
+        s.op.gamma,
+        s.basic.dpi,
+        stiffnesses,
+    );
+    if s.switches.motorcycle {
+        // PTY2/PTY3 mean other things in the motorcycle family (and PKY3 is not a camber term).
+        relax.sigma_alpha = mc::lateral_relaxation_length(p, s.op.fz);
+    }
+    relax
 }
