@@ -9,9 +9,9 @@ use std::f64::consts::PI;
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3};
 use wobble::multibody::{
     bias_forces, configuration_rate, crba, euler_rotation, floating, forward_dynamics,
-    forward_kinematics, forward_position_kinematics, frame_pose, kinetic_energy, point_position,
-    point_velocity, potential_energy, rnea, BodyId, BodyInertia, BuildError, Joint, Model,
-    ModelBuilder, Transform, Workspace,
+    forward_dynamics_after_kinematics, forward_kinematics, forward_position_kinematics, frame_pose,
+    kinetic_energy, point_position, point_velocity, potential_energy, rnea, BodyId, BodyInertia,
+    BuildError, Joint, Model, ModelBuilder, Transform, Workspace,
 };
 
 /// SplitMix64: a small deterministic generator, so the test needs no extra crate.
@@ -625,6 +625,35 @@ fn free_floating_body_falls_and_spins_by_euler_equations() {
     assert!((Vector3::new(vdot[0], vdot[1], vdot[2]) - omega_dot).norm() < 1e-12);
     assert!((Vector3::new(vdot[3], vdot[4], vdot[5]) - u_dot).norm() < 1e-12);
     assert_eq!(model.joint_v(body, &v).len(), 6);
+}
+
+/// `forward_dynamics_after_kinematics` after `forward_kinematics` gives exactly the v̇, M and C of
+/// `forward_dynamics` at the same state, with external forces placed in between.
+#[test]
+fn forward_dynamics_after_kinematics_equals_forward_dynamics() {
+    let bike = bike(standard_gravity(), Rider::Fixed);
+    let model = &bike.model;
+    let mut ws = Workspace::new(model);
+    let mut reused = Workspace::new(model);
+    let mut rng = Rng(11);
+    for _ in 0..10 {
+        let q = random_q(model, &mut rng);
+        let v = random_v(model, &mut rng);
+        let tau = DVector::from_fn(model.nv(), |_, _| rng.uniform(-100.0, 100.0));
+        let force = Vector3::new(50.0, -300.0, 1500.0);
+        for w in [&mut ws, &mut reused] {
+            forward_kinematics(model, w, q.as_slice(), v.as_slice());
+            let contact = point_position(w, bike.front_wheel, &Vector3::new(0.0, 0.0, -0.3));
+            w.external_forces_mut().clear();
+            w.external_forces_mut()
+                .add_force_at_ground_point(bike.front_wheel, &contact, &force);
+        }
+        forward_dynamics(model, &mut ws, q.as_slice(), v.as_slice(), tau.as_slice()).expect("SPD");
+        forward_dynamics_after_kinematics(model, &mut reused, tau.as_slice()).expect("SPD");
+        assert_eq!(ws.vdot(), reused.vdot());
+        assert_eq!(ws.mass_matrix(), reused.mass_matrix());
+        assert_eq!(ws.bias(), reused.bias());
+    }
 }
 
 #[test]

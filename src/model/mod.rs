@@ -67,8 +67,8 @@ pub use state::{full, reduced, reduced_state_scales, Inputs, StateLayout};
 pub use tyres::ModelTyre;
 
 use crate::multibody::{
-    angular_velocity_ground, configuration_rate, forward_dynamics, forward_kinematics,
-    point_position, point_velocity, BodyId, Workspace,
+    angular_velocity_ground, configuration_rate, forward_dynamics_after_kinematics,
+    forward_kinematics, point_position, point_velocity, BodyId, Workspace,
 };
 use crate::tyre::contact::{self, RelaxationState, TyreContact, WheelState};
 use crate::vehicle::build::dof;
@@ -396,7 +396,8 @@ impl MotorcycleModel {
         tau[dof::FRONT_SPIN] -= u.front_brake * brake_direction(ws.v[dof::FRONT_SPIN]);
         tau[dof::REAR_SPIN] -= u.rear_brake * brake_direction(ws.v[dof::REAR_SPIN]);
 
-        forward_dynamics(m, &mut ws.mb, &ws.q, &ws.v, &ws.tau)?;
+        // q and v are unchanged since the kinematics above
+        forward_dynamics_after_kinematics(m, &mut ws.mb, &ws.tau)?;
         configuration_rate(m, &ws.q, &ws.v, &mut ws.qdot)?;
         Ok(())
     }

@@ -27,6 +27,31 @@ pub fn forward_dynamics<'w>(
     check_len("tau", tau.len(), model.nv);
     update_poses(model, ws, q);
     update_velocities(model, ws, v);
+    accelerations(model, ws, tau)
+}
+
+/// As [`forward_dynamics`], at the state of the last
+/// [`forward_kinematics`](super::forward_kinematics) on `ws`: its poses and twists are used as
+/// they are, not recomputed. For a caller that runs the kinematics first anyway (to place its
+/// force elements) and has not changed q and v since; otherwise the result belongs to whatever
+/// state the workspace last saw. Same results, outputs and failures as [`forward_dynamics`] at
+/// that state. Panics if `tau` has the wrong length or the workspace is another model's.
+pub fn forward_dynamics_after_kinematics<'w>(
+    model: &Model,
+    ws: &'w mut Workspace,
+    tau: &[f64],
+) -> Result<&'w [f64], DynamicsError> {
+    ws.check(model);
+    check_len("tau", tau.len(), model.nv);
+    accelerations(model, ws, tau)
+}
+
+/// M, C and v̇ from the poses and twists in the workspace; lengths already checked.
+fn accelerations<'w>(
+    model: &Model,
+    ws: &'w mut Workspace,
+    tau: &[f64],
+) -> Result<&'w [f64], DynamicsError> {
     crba_pass(model, ws);
     rnea_pass(model, ws, None);
     ws.bias.copy_from(&ws.tau);

@@ -18,7 +18,8 @@
 //!
 //! Algorithms: [`forward_kinematics`] (poses, twists; [`point_position`], [`point_velocity`],
 //! [`frame_pose`]), [`crba`] (M), [`rnea`] (τ = M v̇ + C), [`bias_forces`] (C),
-//! [`forward_dynamics`] (v̇), [`kinetic_energy`], [`potential_energy`]. External forces are
+//! [`forward_dynamics`] (v̇; [`forward_dynamics_after_kinematics`] reuses the kinematics
+//! already in the workspace), [`kinetic_energy`], [`potential_energy`]. External forces are
 //! collected in [`Workspace::external_forces_mut`].
 
 mod builder;
@@ -39,7 +40,7 @@ mod workspace;
 
 pub use builder::ModelBuilder;
 pub use crba::crba;
-pub use dynamics::forward_dynamics;
+pub use dynamics::{forward_dynamics, forward_dynamics_after_kinematics};
 pub use energy::{center_of_mass, kinetic_energy, potential_energy};
 pub use error::{BuildError, DynamicsError};
 pub use external::ExternalForces;
