@@ -304,14 +304,13 @@ pub fn evaluate(
     );
     // Re(Fz, Ω) and σκ, σα depend on load, spin, camber and pressure, not on κ and α: take them
     // at κ = 0, then evaluate the forces at the (lagged) slips.
+    let unloaded = kinematics.slips(torus.unloaded_radius, &opts.slip);
     let provisional = SlipInput {
         kappa: 0.0,
-        ..kinematics
-            .slips(torus.unloaded_radius, &opts.slip)
-            .input(fz, opts.pressure)
+        ..unloaded.input(fz, opts.pressure)
     };
     let rolling = tyre.rolling_and_relaxation_mounted(opts.side, &provisional, &opts.eval);
-    let slips = kinematics.slips(rolling.re, &opts.slip);
+    let slips = kinematics.with_rolling_radius(&unloaded, rolling.re, &opts.slip);
     let used = match relaxation {
         Some(state) => slips.lagged(state, &RelaxationLengths::from_rolling(&rolling)),
         None => slips,

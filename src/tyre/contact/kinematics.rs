@@ -99,9 +99,8 @@ impl ContactKinematics {
     /// The slips with effective rolling radius `re` (m), e.g. `TyreOutput::re` of the MF at
     /// this load and spin (module docs, "Slips").
     pub fn slips(&self, re: f64, opts: &SlipOptions) -> Slips {
-        let vsx = self.vx - self.omega_axle * re;
+        let (vsx, kappa) = self.longitudinal_slip(re, opts);
         let vsy = self.vy;
-        let speed = self.vx.abs().max(opts.v_floor.max(1e-9));
         let vc_prime = if opts.vxlow > 0.0 && self.vx.abs() < opts.vxlow {
             opts.vxlow
         } else {
@@ -113,12 +112,36 @@ impl ContactKinematics {
             vsx,
             vsy,
             re,
-            kappa: -vsx / speed,
-            alpha: (vsy / speed).atan(),
+            kappa,
+            alpha: (vsy / self.slip_speed(opts)).atan(),
             gamma: self.gamma,
             phit: self.yaw_rate / vc_prime,
             omega: self.spin_rate,
         }
+    }
+
+    /// `slips` of these kinematics (from [`ContactKinematics::slips`]) at another effective
+    /// rolling radius `re` (m): only Vsx and κ depend on it, so nothing else is recomputed.
+    pub fn with_rolling_radius(&self, slips: &Slips, re: f64, opts: &SlipOptions) -> Slips {
+        let (vsx, kappa) = self.longitudinal_slip(re, opts);
+        Slips {
+            vsx,
+            re,
+            kappa,
+            ..*slips
+        }
+    }
+
+    /// Vsx = Vx − Ω·Re (m/s) and κ = −Vsx/max(|Vx|, v_floor) at effective rolling radius `re`
+    /// (m).
+    fn longitudinal_slip(&self, re: f64, opts: &SlipOptions) -> (f64, f64) {
+        let vsx = self.vx - self.omega_axle * re;
+        (vsx, -vsx / self.slip_speed(opts))
+    }
+
+    /// The speed κ and tan α divide by: max(|Vx|, v_floor, 1e-9) (m/s).
+    fn slip_speed(&self, opts: &SlipOptions) -> f64 {
+        self.vx.abs().max(opts.v_floor.max(1e-9))
     }
 }
 
