@@ -277,48 +277,51 @@ pub(crate) struct Relaxation {
     pub sigma_alpha: f64,
 }
 
-/// Relaxation lengths at load `fz` (N, after limits), camber `gamma` (rad) and pressure
-/// increment `dpi`; `stiffnesses` gives the slip stiffnesses (Kxκ (N), Kyα (N/rad)) and is
-/// called only where the lengths depend on them.
-///
-/// MF 6.1/6.2: σ = |K/C| (paper (19)) with the carcass stiffnesses of paper (17)–(18); 0 when
-/// the file gives no carcass stiffness. MF 5.2: σκ = (PTX1 + PTX2·dfz)·exp(−PTX3·dfz)·λσκ·R0·
-/// Fz/Fz0 and σα = PTY1·sin(2·atan(Fz/(PTY2·Fz0′)))·(1 − PKY3·|γ|)·R0·λFz0·λσα (MF-Tyre 5.2
-/// manual).
+/// Longitudinal and lateral carcass stiffnesses Cx, Cy (N/m) at load `fz` (N, after limits) and
+/// pressure increment `dpi` (paper (17)–(18)); 0 when the file gives none.
 #[inline]
-pub(crate) fn relaxation(
-    p: &MfParams,
-    mf52: bool,
-    fz: f64,
-    gamma: f64,
-    dpi: f64,
-    stiffnesses: impl FnOnce() -> (f64, f64),
-) -> Relaxation {
-    let fz0p = p.lfzo * p.fnomin;
-    let dfz = (fz - fz0p) / fz0p;
+pub(crate) fn carcass_stiffnesses(p: &MfParams, fz: f64, dpi: f64) -> (f64, f64) {
+    let dfz = relaxation_load_increment(p, fz);
     let cx = p.longitudinal_stiffness
         * (1.0 + p.pcfx1 * dfz + p.pcfx2 * dfz * dfz)
         * (1.0 + p.pcfx3 * dpi);
     let cy =
         p.lateral_stiffness * (1.0 + p.pcfy1 * dfz + p.pcfy2 * dfz * dfz) * (1.0 + p.pcfy3 * dpi);
-    let (sigma_kappa, sigma_alpha) = if mf52 {
-        let r0 = p.unloaded_radius;
-        let sx = (p.ptx1 + p.ptx2 * dfz) * (-p.ptx3 * dfz).exp() * p.lsgkp * r0 * fz / p.fnomin;
-        let sy = p.pty1
-            * (2.0 * super::basic::atan_ratio(fz, p.pty2 * fz0p)).sin()
-            * (1.0 - p.pky3 * gamma.abs())
-            * r0
-            * p.lfzo
-            * p.lsgal;
-        (sx, sy)
-    } else {
-        let (kxk, kya) = stiffnesses();
-        (ratio_or_zero(kxk, cx).abs(), ratio_or_zero(kya, cy).abs())
-    };
-    Relaxation {
-        cx,
-        cy,
-        sigma_kappa,
-        sigma_alpha,
-    }
+    (cx, cy)
+}
+
+/// MF 6.1/6.2 relaxation lengths σκ, σα (m): |K/C| (paper (19)) from the slip stiffnesses
+/// `kxk` (N), `kya` (N/rad) and the carcass stiffnesses `cx`, `cy` (N/m); 0 without a carcass
+/// stiffness.
+#[inline]
+pub(crate) fn relaxation_from_stiffness(kxk: f64, kya: f64, cx: f64, cy: f64) -> (f64, f64) {
+    (ratio_or_zero(kxk, cx).abs(), ratio_or_zero(kya, cy).abs())
+}
+
+/// MF 5.2 longitudinal relaxation length (m) at load `fz` (N, after limits):
+/// σκ = (PTX1 + PTX2·dfz)·exp(−PTX3·dfz)·λσκ·R0·Fz/Fz0 (MF-Tyre 5.2 manual).
+#[inline]
+pub(crate) fn longitudinal_relaxation_52(p: &MfParams, fz: f64) -> f64 {
+    let dfz = relaxation_load_increment(p, fz);
+    (p.ptx1 + p.ptx2 * dfz) * (-p.ptx3 * dfz).exp() * p.lsgkp * p.unloaded_radius * fz / p.fnomin
+}
+
+/// MF 5.2 lateral relaxation length (m) at load `fz` (N, after limits) and camber `gamma` (rad):
+/// σα = PTY1·sin(2·atan(Fz/(PTY2·Fz0′)))·(1 − PKY3·|γ|)·R0·λFz0·λσα (MF-Tyre 5.2 manual).
+#[inline]
+pub(crate) fn lateral_relaxation_52(p: &MfParams, fz: f64, gamma: f64) -> f64 {
+    let fz0p = p.lfzo * p.fnomin;
+    p.pty1
+        * (2.0 * super::basic::atan_ratio(fz, p.pty2 * fz0p)).sin()
+        * (1.0 - p.pky3 * gamma.abs())
+        * p.unloaded_radius
+        * p.lfzo
+        * p.lsgal
+}
+
+/// dfz = (Fz − Fz0′)/Fz0′ of the stiffness and relaxation equations (as (4.E2a)).
+#[inline]
+fn relaxation_load_increment(p: &MfParams, fz: f64) -> f64 {
+    let fz0p = p.lfzo * p.fnomin;
+    (fz - fz0p) / fz0p
 }

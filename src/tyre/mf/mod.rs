@@ -475,25 +475,36 @@ where
     }
 }
 
-/// Carcass stiffnesses and relaxation lengths at the operating point of `s`, the family's
-/// forms; `stiffnesses` gives (Kxκ (N), Kyα (N/rad)), called only by MF 6.1/6.2 (σ = |K/C|).
+/// Carcass stiffnesses and relaxation lengths at the operating point of `s`, in the family's
+/// form; `stiffnesses` gives (Kxκ (N), Kyα (N/rad)) and is called only by MF 6.1/6.2
+/// (σ = |K/C|).
 #[inline]
 fn relaxation(
     p: &MfParams,
     s: &State,
     stiffnesses: impl FnOnce() -> (f64, f64),
 ) -> geometry::Relaxation {
-    let mut relax = geometry::relaxation(
-        p,
-        s.switches.mf52,
-        s.op.fz,
-        s.op.gamma,
-        s.basic.dpi,
-        stiffnesses,
-    );
-    if s.switches.motorcycle {
+    let fz = s.op.fz;
+    let (cx, cy) = geometry::carcass_stiffnesses(p, fz, s.basic.dpi);
+    let (sigma_kappa, sigma_alpha) = if s.switches.motorcycle {
         // PTY2/PTY3 mean other things in the motorcycle family (and PKY3 is not a camber term).
-        relax.sigma_alpha = mc::lateral_relaxation_length(p, s.op.fz);
+        (
+            geometry::longitudinal_relaxation_52(p, fz),
+            mc::lateral_relaxation_length(p, fz),
+        )
+    } else if s.switches.mf52 {
+        (
+            geometry::longitudinal_relaxation_52(p, fz),
+            geometry::lateral_relaxation_52(p, fz, s.op.gamma),
+        )
+    } else {
+        let (kxk, kya) = stiffnesses();
+        geometry::relaxation_from_stiffness(kxk, kya, cx, cy)
+    };
+    geometry::Relaxation {
+        cx,
+        cy,
+        sigma_kappa,
+        sigma_alpha,
     }
-    relax
 }
