@@ -35,7 +35,7 @@ use self::lateral::PureLateral;
 use self::turn_slip::Spin;
 use crate::tyre::mc;
 use crate::tyre::params::{Family, MfParams, TyreProperties};
-use crate::tyre::slip::{EvalOptions, SlipInput, TyreOutput};
+use crate::tyre::slip::{EvalOptions, RollingRelaxation, SlipInput, TyreOutput};
 
 /// Which version's equations to use where MF 5.2 and MF 6.1/6.2 differ.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -300,6 +300,33 @@ pub fn evaluate_mfeval(
     evaluate_family(props, input, opts, opts.limits)
 }
 
+/// The effective rolling radius Re and the relaxation lengths σκ, σα that [`evaluate`] gives at
+/// `input`, without the force and moment equations (input processing and, for MF 6.1/6.2, the
+/// slip stiffnesses only).
+///
+/// They depend on the load, the wheel speed (given, or iterated with κ), camber and pressure;
+/// not on the slips, except through the turn-slip factor ζ3 of an MF 6.1/6.2 Kyα with turn slip
+/// on. Equal to the fields of `evaluate(props, input, opts)`: the same functions compute them.
+pub fn rolling_and_relaxation(
+    props: &TyreProperties,
+    input: &SlipInput,
+    opts: &EvalOptions,
+) -> RollingRelaxation {
+    let p = &props.params;
+    let s = prepare(props, input, opts, Equations::of(props.family), true);
+    let relax = relaxation(p, &s, || {
+        (
+            longitudinal::slip_stiffness(p, &s),
+            lateral::cornering_stiffness(p, &s, s.basic.gamma_star),
+        )
+    });
+    RollingRelaxation {
+        re: s.op.re,
+        sigma_kappa: relax.sigma_kappa,
+        sigma_alpha: relax.sigma_alpha,
+    }
+}
+
 #[inline]
 fn evaluate_family(
     props: &TyreProperties,
@@ -412,19 +439,7 @@ where
         geometry::radius_61(p, &radius_inputs)
     };
     let (a, b) = geometry::contact_patch(p, s.switches.mf52, s.op.fz_unlimited, s.basic.dpi);
-    let mut relax = geometry::relaxation(
-        p,
-        s.switches.mf52,
-        s.op.fz,
-        s.op.gamma,
-        s.basic.dpi,
-        lon.kxk,
-        lat.kya,
-    );
-    if s.switches.motorcycle {
-        // PTY2/PTY3 mean other things in the motorcycle family (and PKY3 is not a camber term).
-        relax.sigma_alpha = mc::lateral_relaxation_length(p, s.op.fz);
-    }
+    let relax = relaxation(p, &s, || (lon.kxk, lat.kya));
 
     TyreOutput {
         fx,
@@ -457,5 +472,39 @@ where
         alpha: s.op.alpha,
         kappa: s.op.kappa,
         gamma: s.op.gamma,
+    }
+}
+
+/// Carcass stiffnesses and relaxation lengths at the operating point of `s`, in the family's
+/// form; `stiffnesses` gives (Kxκ (N), Kyα (N/rad)) and is called only by MF 6.1/6.2
+/// (σ = |K/C|).
+#[inline]
+fn relaxation(
+    p: &MfParams,
+    s: &State,
+    stiffnesses: impl FnOnce() -> (f64, f64),
+) -> geometry::Relaxation {
+    let fz = s.op.fz;
+    let (cx, cy) = geometry::carcass_stiffnesses(p, fz, s.basic.dpi);
+    let (sigma_kappa, sigma_alpha) = if s.switches.motorcycle {
+        // PTY2/PTY3 mean other things in the motorcycle family (and PKY3 is not a camber term).
+        (
+            geometry::longitudinal_relaxation_52(p, fz),
+            mc::lateral_relaxation_length(p, fz),
+        )
+    } else if s.switches.mf52 {
+        (
+            geometry::longitudinal_relaxation_52(p, fz),
+            geometry::lateral_relaxation_52(p, fz, s.op.gamma),
+        )
+    } else {
+        let (kxk, kya) = stiffnesses();
+        geometry::relaxation_from_stiffness(kxk, kya, cx, cy)
+    };
+    geometry::Relaxation {
+        cx,
+        cy,
+        sigma_kappa,
+        sigma_alpha,
     }
 }
