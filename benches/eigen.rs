@@ -10,7 +10,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use wobble::analysis::eigen::{eigen, eigen_unbalanced};
-use wobble::analysis::linearize::{linearize_straight, Linearization};
+use wobble::analysis::linearize::{linearize_straight, Jacobians, Linearization};
 use wobble::analysis::trim::straight_trim;
 use wobble::model::MotorcycleModel;
 use wobble::vehicle::{load, VehicleSpec};
@@ -57,7 +57,9 @@ fn main() {
     };
     let model = MotorcycleModel::new(&spec).expect("model builds");
     let trim = straight_trim(&model, 15.0).expect("trim at 15 m/s");
-    let mut lin = || -> Linearization { linearize_straight(&model, &trim).expect("linearize") };
+    let mut lin = || -> Linearization {
+        linearize_straight(&model, &trim, Jacobians::StatesAndInputs).expect("linearize")
+    };
     let before = ALLOCATIONS.load(Ordering::Relaxed);
     let l = lin();
     let allocs = ALLOCATIONS.load(Ordering::Relaxed) - before;

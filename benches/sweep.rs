@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use nalgebra::DMatrix;
 use wobble::analysis::eigen::{eigen_unbalanced, eigen_without_frozen};
-use wobble::analysis::linearize::linearize_straight;
+use wobble::analysis::linearize::{linearize_straight, Jacobians};
 use wobble::analysis::straight::MotorcycleStraight;
 use wobble::analysis::sweep::{sweep, SpeedModel};
 use wobble::analysis::trim::{straight_trim, straight_trim_near, TrimOptions};
@@ -43,7 +43,7 @@ fn main() {
     let (v0, dv) = (15.0, 0.05);
     let near = straight_trim(&model, v0).expect("trim at 15 m/s");
     let trim = straight_trim(&model, v0 + dv).expect("trim at 15.05 m/s");
-    let lin = linearize_straight(&model, &trim).expect("linearize");
+    let lin = linearize_straight(&model, &trim, Jacobians::StatesAndInputs).expect("linearize");
     let (pairs, frozen) = eigen_without_frozen(&lin.a).expect("eigen");
     let n = lin.a.nrows() - frozen.len();
     let kept: Vec<usize> = (0..lin.a.nrows()).filter(|i| !frozen.contains(i)).collect();
@@ -53,12 +53,14 @@ fn main() {
     println!("light motorcycle, one sweep step {v0} -> {} m/s:", v0 + dv);
     let opts = TrimOptions::default();
     let (t_trim, _) = time(reps, || straight_trim_near(&model, v0 + dv, &near, &opts));
-    let (t_lin, _) = time(reps, || linearize_straight(&model, &trim));
+    let (t_lin, _) = time(reps, || {
+        linearize_straight(&model, &trim, Jacobians::StatesOnly)
+    });
     let (t_eig, _) = time(reps, || eigen_without_frozen(&lin.a));
     let (t_bare, _) = time(reps, || eigen_unbalanced(&sub));
     let (t_point, t_point_min) = time(reps, || analysis.analyse(v0 + dv, Some(&near)));
     println!("  trim from the neighbour   {t_trim:9.1} µs");
-    println!("  linearization (A and B)   {t_lin:9.1} µs");
+    println!("  linearization (A, h and h/2) {t_lin:9.1} µs");
     println!(
         "  eigenpairs ({n} x {n}, balanced, {} frozen states removed) {t_eig:9.1} µs",
         frozen.len()

@@ -8,7 +8,7 @@ use std::path::Path;
 
 use nalgebra::{Complex, DMatrix};
 use wobble::analysis::eigen::{eigen, eigen_unbalanced, residual, Complex64, Eigenpair};
-use wobble::analysis::linearize::{linearize, linearize_straight, LinearizeError};
+use wobble::analysis::linearize::{linearize, linearize_straight, Jacobians, LinearizeError};
 use wobble::analysis::trim::straight_trim;
 use wobble::model::benchmark::CanonicalModel;
 use wobble::model::knife_edge::{state, KnifeEdgeBicycle, KnifeEdgeWorkspace};
@@ -406,7 +406,7 @@ fn light_motorcycle_eigenvalues_at_15_m_per_s() {
     let model = MotorcycleModel::new(&spec).expect("model builds");
     let speed = 15.0;
     let trim = straight_trim(&model, speed).expect("trim");
-    let lin = linearize_straight(&model, &trim).expect("linearize");
+    let lin = linearize_straight(&model, &trim, Jacobians::StatesAndInputs).expect("linearize");
     println!(
         "light motorcycle, {speed} m/s: FD error estimate A {:.2e}, B {:.2e}; worst column {}",
         lin.error_estimate,

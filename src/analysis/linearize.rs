@@ -218,12 +218,23 @@ impl Buffers {
     }
 }
 
+/// Which Jacobians [`linearize_straight`] computes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Jacobians {
+    /// A and B (4·(n + m) right-hand side calls).
+    StatesAndInputs,
+    /// A only, B is n × 0 (4·n calls): what an eigen analysis needs.
+    StatesOnly,
+}
+
 /// The light-motorcycle-type model's reduced right-hand side linearized about a straight-running
-/// trim: A (21 × 21, [`crate::model::StateLayout::reduced`]) and B (21 × 4: steer torque, drive
-/// torque, front brake, rear brake), with steps from [`crate::model::reduced_state_scales`].
+/// trim: A (21 × 21, [`crate::model::StateLayout::reduced`]) and, with
+/// [`Jacobians::StatesAndInputs`], B (21 × 4: steer torque, drive torque, front brake, rear
+/// brake), with steps from [`crate::model::reduced_state_scales`].
 pub fn linearize_straight(
     model: &crate::model::MotorcycleModel,
     trim: &crate::analysis::trim::StraightTrim,
+    jacobians: Jacobians,
 ) -> Result<Linearization, LinearizeError<crate::model::ModelError>> {
     use crate::model::{reduced_state_scales, Inputs, ModelWorkspace};
     let mut ws = ModelWorkspace::new(model);
@@ -232,13 +243,20 @@ pub fn linearize_straight(
         ..Inputs::default()
     }
     .to_array();
+    let inputs = match jacobians {
+        Jacobians::StatesAndInputs => Inputs::N,
+        Jacobians::StatesOnly => 0,
+    };
     linearize(
         |x: &[f64], u: &[f64], out: &mut [f64]| {
-            model.f_reduced(&mut ws, x, &Inputs::from_slice(u), out)
+            // the inputs not differentiated keep their trim values
+            let mut all = u0;
+            all[..u.len()].copy_from_slice(u);
+            model.f_reduced(&mut ws, x, &Inputs::from_slice(&all), out)
         },
         &trim.state,
-        &u0,
+        &u0[..inputs],
         &reduced_state_scales(),
-        &[1.0; Inputs::N],
+        &[1.0; Inputs::N][..inputs],
     )
 }

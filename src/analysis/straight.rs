@@ -5,7 +5,7 @@
 use nalgebra::DMatrix;
 
 use super::eigen::{eigen, eigen_without_frozen, Complex64, EigenError, Eigenpair};
-use super::linearize::{linearize_straight, LinearizeError};
+use super::linearize::{linearize_straight, Jacobians, LinearizeError};
 use super::modes::{Coordinate, ModeShape, NEUTRAL};
 use super::sweep::{Root, SpeedModel, SpeedPoint};
 use super::trim::{straight_trim, straight_trim_near, StraightTrim, TrimError, TrimOptions};
@@ -160,7 +160,7 @@ impl SpeedModel for MotorcycleStraight<'_> {
             Some(near) => straight_trim_near(self.model, speed, near, &TrimOptions::default())?,
             None => straight_trim(self.model, speed)?,
         };
-        let lin = linearize_straight(self.model, &trim)?;
+        let lin = linearize_straight(self.model, &trim, Jacobians::StatesOnly)?;
         let (pairs, frozen) = eigen_without_frozen(&lin.a)?;
         let names = self.model.reduced_layout().names;
         let point = SpeedPoint {
