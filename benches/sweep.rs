@@ -44,7 +44,7 @@ fn main() {
     let near = straight_trim(&model, v0).expect("trim at 15 m/s");
     let trim = straight_trim(&model, v0 + dv).expect("trim at 15.05 m/s");
     let lin = linearize_straight(&model, &trim, Jacobians::StatesAndInputs).expect("linearize");
-    let (pairs, frozen) = eigen_without_frozen(&lin.a).expect("eigen");
+    let (_, frozen) = eigen_without_frozen(&lin.a).expect("eigen");
     let n = lin.a.nrows() - frozen.len();
     let kept: Vec<usize> = (0..lin.a.nrows()).filter(|i| !frozen.contains(i)).collect();
     let sub = DMatrix::from_fn(n, n, |i, j| lin.a[(kept[i], kept[j])]);
@@ -59,19 +59,25 @@ fn main() {
     let (t_eig, _) = time(reps, || eigen_without_frozen(&lin.a));
     let (t_bare, _) = time(reps, || eigen_unbalanced(&sub));
     let (t_point, t_point_min) = time(reps, || analysis.analyse(v0 + dv, Some(&near)));
-    println!("  trim from the neighbour   {t_trim:9.1} µs");
-    println!("  linearization (A, h and h/2) {t_lin:9.1} µs");
-    println!(
-        "  eigenpairs ({n} x {n}, balanced, {} frozen states removed) {t_eig:9.1} µs",
-        frozen.len()
+    let row = |label: String, us: f64| println!("  {label:<56} {us:>8.1} µs");
+    row("trim from the neighbour".into(), t_trim);
+    row("linearization (A, h and h/2)".into(), t_lin);
+    row(
+        format!(
+            "eigenpairs ({n} x {n}, balanced; {} frozen state removed)",
+            frozen.len()
+        ),
+        t_eig,
     );
-    println!("  whole point (+ shapes, names) {t_point:9.1} µs (min {t_point_min:.1})");
-    println!("  bare faer eigendecomposition of a {n} x {n} matrix {t_bare:9.1} µs");
+    row(
+        format!("whole point (+ shapes, names; min {t_point_min:.1} µs)"),
+        t_point,
+    );
+    row(format!("bare faer eigendecomposition, {n} x {n}"), t_bare);
     println!(
-        "  ratio point / bare eigendecomposition  {:.1}",
+        "  ratio point / bare eigendecomposition {:>23.1}",
         t_point / t_bare
     );
-    println!("  ({} eigenpairs)", pairs.len());
 
     let speeds: Vec<f64> = (0..1000).map(|k| 2.0 + 0.05 * k as f64).collect();
     for threads in [1, 0] {
