@@ -75,7 +75,7 @@ fn main() {
     );
     row(format!("bare faer eigendecomposition, {n} x {n}"), t_bare);
     println!(
-        "  ratio point / bare eigendecomposition {:>23.1}",
+        "  ratio point / bare eigendecomposition {:>27.1}",
         t_point / t_bare
     );
 
