@@ -4,16 +4,18 @@
 //! faer decomposition of the same matrix.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::hint::black_box;
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::Instant;
 
 use wobble::analysis::eigen::{eigen, eigen_unbalanced};
 use wobble::analysis::linearize::{linearize_straight, Jacobians, Linearization};
 use wobble::analysis::trim::straight_trim;
 use wobble::model::MotorcycleModel;
 use wobble::vehicle::{load, VehicleSpec};
+
+#[path = "support/timing.rs"]
+mod timing;
+use timing::time;
 
 /// The system allocator, counting allocations.
 struct Counting;
@@ -32,22 +34,6 @@ unsafe impl GlobalAlloc for Counting {
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
-
-/// Median and minimum time (µs) of `f` over `reps` runs after a warm-up.
-fn time<R>(reps: usize, mut f: impl FnMut() -> R) -> (f64, f64) {
-    for _ in 0..reps / 10 + 1 {
-        black_box(f());
-    }
-    let mut t: Vec<f64> = (0..reps)
-        .map(|_| {
-            let s = Instant::now();
-            black_box(f());
-            s.elapsed().as_secs_f64() * 1e6
-        })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    (t[reps / 2], t[0])
-}
 
 fn main() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("vehicles/light-motorcycle.toml");

@@ -16,21 +16,9 @@ use wobble::analysis::trim::{straight_trim, straight_trim_near, TrimOptions};
 use wobble::model::MotorcycleModel;
 use wobble::vehicle::{load, VehicleSpec};
 
-/// Median and minimum time (µs) of `f` over `reps` runs after a warm-up.
-fn time<R>(reps: usize, mut f: impl FnMut() -> R) -> (f64, f64) {
-    for _ in 0..reps / 10 + 1 {
-        black_box(f());
-    }
-    let mut t: Vec<f64> = (0..reps)
-        .map(|_| {
-            let s = Instant::now();
-            black_box(f());
-            s.elapsed().as_secs_f64() * 1e6
-        })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    (t[reps / 2], t[0])
-}
+#[path = "support/timing.rs"]
+mod timing;
+use timing::time;
 
 fn main() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("vehicles/light-motorcycle.toml");

@@ -9,6 +9,10 @@ use nalgebra::{Complex, Matrix2};
 use wobble::model::benchmark::{CanonicalModel, CanonicalTerms};
 use wobble::vehicle::{self, BenchmarkSpec, VehicleSpec};
 
+#[path = "support/bicycles.rs"]
+mod bicycles;
+use bicycles::OTHER_BICYCLE;
+
 /// Reference weave and capsize speeds (m/s), shared/reference/README.md.
 const WEAVE_SPEED: f64 = 4.29238253634111;
 const CAPSIZE_SPEED: f64 = 6.02426201538837;
@@ -203,26 +207,7 @@ fn weave_and_capsize_speeds() {
 fn other_bicycle() -> BenchmarkSpec {
     load_benchmark(
         &root().join("vehicles/whipple-benchmark.toml"),
-        &[
-            "benchmark.w=1.12",
-            "benchmark.c=0.055",
-            "benchmark.lambda=0.29",
-            "benchmark.rR=0.34",
-            "benchmark.rF=0.33",
-            "benchmark.mR=2.6",
-            "benchmark.mB=110.0",
-            "benchmark.xB=0.36",
-            "benchmark.zB=-1.05",
-            "benchmark.IBxx=13.0",
-            "benchmark.IByy=14.0",
-            "benchmark.IBzz=3.8",
-            "benchmark.IBxz=3.0",
-            "benchmark.xH=0.95",
-            "benchmark.zH=-0.78",
-            "benchmark.mH=4.8",
-            "benchmark.mF=2.4",
-            "benchmark.IFyy=0.22",
-        ],
+        &OTHER_BICYCLE,
     )
 }
 

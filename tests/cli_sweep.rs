@@ -11,6 +11,14 @@ use nalgebra::Complex;
 use wobble::model::benchmark::CanonicalModel;
 use wobble::vehicle::{self, VehicleSpec};
 
+#[path = "support/eigenvalues.rs"]
+mod eigenvalues;
+use eigenvalues::matched_error;
+
+#[path = "support/bicycles.rs"]
+mod bicycles;
+use bicycles::OTHER_BICYCLE;
+
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
@@ -71,23 +79,6 @@ fn all_values(rows: &[Row]) -> Vec<Complex<f64>> {
         }
     }
     v
-}
-
-/// Largest |λ − λ_ref| / max(1, |λ_ref|) after pairing each reference value with the nearest
-/// unused computed one.
-fn matched_error(found: &[Complex<f64>], reference: &[Complex<f64>]) -> f64 {
-    assert_eq!(found.len(), reference.len(), "{found:?} vs {reference:?}");
-    let mut used = vec![false; found.len()];
-    let mut worst = 0.0_f64;
-    for r in reference {
-        let k = (0..found.len())
-            .filter(|&k| !used[k])
-            .min_by(|&a, &b| (found[a] - r).norm().total_cmp(&(found[b] - r).norm()))
-            .unwrap();
-        used[k] = true;
-        worst = worst.max((found[k] - r).norm() / r.norm().max(1.0));
-    }
-    worst
 }
 
 /// `mode   speed m/s ...` lines of the summary's critical-speed block.
@@ -171,27 +162,6 @@ fn whipple_benchmark_matches_table_2_and_the_characteristic_speeds() {
     assert!(crit[1].2, "capsize is unstable above its speed");
     assert!((crit[1].1 - 6.02426201538837).abs() < 1e-5, "{stdout}");
 }
-
-const OTHER_BICYCLE: [&str; 18] = [
-    "benchmark.w=1.12",
-    "benchmark.c=0.055",
-    "benchmark.lambda=0.29",
-    "benchmark.rR=0.34",
-    "benchmark.rF=0.33",
-    "benchmark.mR=2.6",
-    "benchmark.mB=110.0",
-    "benchmark.xB=0.36",
-    "benchmark.zB=-1.05",
-    "benchmark.IBxx=13.0",
-    "benchmark.IByy=14.0",
-    "benchmark.IBzz=3.8",
-    "benchmark.IBxz=3.0",
-    "benchmark.xH=0.95",
-    "benchmark.zH=-0.78",
-    "benchmark.mH=4.8",
-    "benchmark.mF=2.4",
-    "benchmark.IFyy=0.22",
-];
 
 /// Largest real part of the canonical model's eigenvalues at `v`.
 fn max_real(model: &CanonicalModel, v: f64) -> f64 {

@@ -15,29 +15,16 @@ use wobble::model::knife_edge::{state, KnifeEdgeBicycle, KnifeEdgeWorkspace};
 use wobble::model::MotorcycleModel;
 use wobble::vehicle::{self, BenchmarkSpec, VehicleSpec};
 
+#[path = "support/eigenvalues.rs"]
+mod eigenvalues;
+use eigenvalues::matched_error;
+
 /// Deterministic pseudo-random numbers in [−1, 1) (xorshift).
 fn noise(state: &mut u64) -> f64 {
     *state ^= *state << 13;
     *state ^= *state >> 7;
     *state ^= *state << 17;
     (*state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-}
-
-/// Largest |λ_found − λ_ref| / max(1, |λ_ref|) after pairing each reference with the nearest
-/// unused found value (the values here are well separated, so greedy pairing is the pairing).
-fn matched_error(found: &[Complex64], reference: &[Complex64]) -> f64 {
-    assert_eq!(found.len(), reference.len(), "eigenvalue count");
-    let mut used = vec![false; found.len()];
-    let mut worst = 0.0_f64;
-    for r in reference {
-        let k = (0..found.len())
-            .filter(|&k| !used[k])
-            .min_by(|&p, &q| (found[p] - r).norm().total_cmp(&(found[q] - r).norm()))
-            .expect("an unused value");
-        used[k] = true;
-        worst = worst.max((found[k] - r).norm() / r.norm().max(1.0));
-    }
-    worst
 }
 
 fn values(pairs: &[Eigenpair]) -> Vec<Complex64> {

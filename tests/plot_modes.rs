@@ -6,12 +6,16 @@
 //! Set `WOBBLE_PLOT_DIR` to keep the figures in that directory for a look.
 
 use std::f64::consts::TAU;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::{SystemTime, UNIX_EPOCH};
 
 use wobble::plot::{
     sweep_figures, write_sweep_figures, ModeCurve, ModePoint, ModeShape, PlotError, ShapeComponent,
 };
+
+#[path = "support/figures.rs"]
+mod figures;
+use figures::{check_png, check_svg};
 
 const VEHICLE: &str = "synthetic 600";
 
@@ -152,46 +156,6 @@ fn scratch(tag: &str) -> (PathBuf, bool) {
     let dir =
         std::env::temp_dir().join(format!("wobble-modes-{tag}-{}-{nanos}", std::process::id()));
     (dir, false)
-}
-
-/// Width and height from the IHDR chunk of a PNG, checking the signature on the way.
-fn png_size(bytes: &[u8]) -> (u32, u32) {
-    assert!(
-        bytes.len() > 33,
-        "too short for a PNG: {} bytes",
-        bytes.len()
-    );
-    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
-    assert_eq!(&bytes[12..16], b"IHDR", "first chunk is IHDR");
-    let be = |i: usize| u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
-    (be(16), be(20))
-}
-
-/// A blank 1000 × 700 canvas is about 12 kB; a figure with text, grid and curves is far more.
-const BLANK_PNG_MAX: usize = 30_000;
-
-fn check_png(path: &Path) {
-    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    assert_eq!(png_size(&bytes), (1000, 700), "{}", path.display());
-    assert!(
-        bytes.len() > BLANK_PNG_MAX,
-        "{} looks blank: {} bytes",
-        path.display(),
-        bytes.len()
-    );
-}
-
-fn check_svg(path: &Path, must_contain: &[&str]) {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    assert!(text.contains("<svg"), "{} is not an SVG", path.display());
-    assert!(text.len() > 5_000, "{} looks empty", path.display());
-    for needle in must_contain {
-        assert!(
-            text.contains(needle),
-            "{} does not contain {needle:?}",
-            path.display()
-        );
-    }
 }
 
 #[test]
