@@ -1,23 +1,12 @@
 //! The assembled light-motorcycle model and its right-hand side.
 
-use std::path::Path;
-
 use wobble::analysis::trim::straight_trim;
 use wobble::model::{full, reduced, Inputs, ModelWorkspace, MotorcycleModel, StateLayout};
 use wobble::multibody::{center_of_mass, configuration_rate};
-use wobble::vehicle::{load, MotorcycleSpec, VehicleSpec};
 
-fn spec() -> MotorcycleSpec {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("vehicles/light-motorcycle.toml");
-    match load(&path, &[]).expect("the light motorcycle loads") {
-        VehicleSpec::Motorcycle(m) => m,
-        VehicleSpec::Benchmark(_) => panic!("expected a motorcycle"),
-    }
-}
-
-fn model() -> MotorcycleModel {
-    MotorcycleModel::new(&spec()).expect("model builds")
-}
+#[path = "support/light_motorcycle.rs"]
+mod light_motorcycle;
+use light_motorcycle::{model, symmetric_model};
 
 #[test]
 fn tree_has_eleven_dof_and_the_spec_mass_properties() {
@@ -167,42 +156,6 @@ const ODD: [usize; 8] = [
     reduced::FRONT_TAN_ALPHA,
     reduced::REAR_TAN_ALPHA,
 ];
-
-/// The light motorcycle made exactly mirror-symmetric: the file's frame and swingarm have small
-/// products of inertia Ixy, Iyz (seed 003's Table 2), which the mirror image flips, and the
-/// tyre files have the Magic Formula's asymmetric terms (ply steer, conicity: shifts at zero
-/// slip and camber, and the α shift RBY3 of the combined-slip weighting), which it does not.
-fn symmetric_model() -> MotorcycleModel {
-    let mut s = spec();
-    for tyre in [&mut s.front_wheel.tyre, &mut s.rear_wheel.tyre] {
-        for key in [
-            "PHY1", "PHY2", "PVY1", "PVY2", "QHZ1", "QHZ2", "QDZ6", "QDZ7", "RHY1", "RHY2", "RVY1",
-            "RVY2", "RBY3", "RHX1", "SSZ1", "QSX1",
-        ] {
-            tyre.overrides.insert(key.into(), 0.0);
-        }
-    }
-    let b = &mut s.bodies;
-    let mut bodies = vec![
-        &mut b.rear_frame,
-        &mut b.steering_head,
-        &mut b.fork_sliders,
-        &mut b.front_wheel,
-        &mut b.swingarm,
-        &mut b.rear_wheel,
-    ];
-    bodies.extend(b.rider.as_mut());
-    bodies.extend(b.engine.as_mut());
-    bodies.extend(b.tank.as_mut());
-    bodies.extend(b.seat.as_mut());
-    for body in bodies {
-        body.cg[1] = 0.0;
-        for (i, j) in [(0, 1), (1, 0), (1, 2), (2, 1)] {
-            body.inertia[i][j] = 0.0;
-        }
-    }
-    MotorcycleModel::new(&s).unwrap()
-}
 
 #[test]
 fn mirrored_state_gives_mirrored_rates() {

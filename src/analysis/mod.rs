@@ -1,9 +1,11 @@
-//! Analyses of a motorcycle model: straight-running trim, linearization, eigenvalues, mode
-//! names and speed sweeps.
+//! Analyses of a motorcycle model: straight-running trim, steady turns, linearization,
+//! eigenvalues, mode names and speed sweeps.
 
+pub mod cornering;
 pub mod eigen;
 pub mod linearize;
 pub mod modes;
+pub mod newton;
 pub mod straight;
 pub mod sweep;
 pub mod trim;

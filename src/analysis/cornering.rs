@@ -1,0 +1,537 @@
+//! Steady turns: the motorcycle going round a circle at constant speed, solved directly from the
+//! reduced equations (no time simulation).
+//!
+//! # The steady turn
+//!
+//! Speed V and yaw rate r are those of the rear-frame origin (the ground point under the rear
+//! contact in the design position, which moves with the rear frame); the path radius is
+//! R = V / r, positive for a left turn (yaw rate positive about the upward z axis, ISO 8855),
+//! negative for a right turn. The reduced state is evaluated with yaw ψ = 0, so ground axes are
+//! the heading frame of the instant. In a steady turn every reduced state is constant:
+//!
+//! - the rear frame's angular velocity is the yaw rate about the ground vertical, so in body
+//!   axes ω = (Rx(φ)·Ry(θ))ᵀ·(0, 0, r), and roll and pitch rates are zero;
+//! - the origin's velocity is horizontal, at the sideslip angle β from the heading:
+//!   u = (Rx(φ)·Ry(θ))ᵀ·(V cos β, V sin β, 0);
+//! - steer, fork and swingarm rates are zero; the wheels spin at constant rates.
+//!
+//! Unknowns (15): z, roll φ, pitch θ, steer δ, fork and swingarm travels, sideslip β, the two
+//! spin rates, the four lagged slips, the steer torque and the drive torque — or, when the roll
+//! angle is given instead of the radius, the path curvature 1/R in place of φ. Equations (15):
+//! the 11 generalized accelerations zero, and the four lag equations in the form "lagged slip =
+//! slip" (decision 13: the steady state of the relaxation whatever its length).
+//!
+//! # Continuation
+//!
+//! From the straight-running trim at V, the turn is reached in steps of the curvature (or of
+//! the roll angle), each started from a secant prediction of the last two solutions, the step
+//! doubled after easy solves and halved after failures down to [`MIN_STEP`] of the way. If it
+//! cannot go on, there is no steady turn there (beyond the grip limit, a wheel off the road):
+//! the error says how far it got. [`steady_turn_near`] starts from a neighbouring solution (the
+//! previous speed of a sweep) and falls back to the full continuation.
+
+use nalgebra::{Rotation3, Vector3};
+
+use super::newton::{solve, NewtonOptions, Stuck};
+use super::trim::{straight_trim, StraightTrim, TrimError};
+use crate::model::{reduced, Inputs, ModelError, ModelWorkspace, MotorcycleModel};
+
+/// What fixes the turn besides the speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Turn {
+    /// Path radius R of the rear-frame origin (m); positive turns left, negative right.
+    Radius(f64),
+    /// Roll angle φ (rad; positive leans right, so a left turn has φ < 0).
+    Roll(f64),
+}
+
+/// Smallest continuation step, as a fraction of the way from straight running to the turn.
+pub const MIN_STEP: f64 = 1.0 / 4096.0;
+
+/// Names of the 15 equations, in the order of the residual.
+pub const EQUATIONS: [&str; 15] = [
+    "roll angular acceleration (rad/s^2)",
+    "pitch angular acceleration (rad/s^2)",
+    "yaw angular acceleration (rad/s^2)",
+    "forward acceleration (m/s^2)",
+    "lateral acceleration (m/s^2)",
+    "vertical acceleration (m/s^2)",
+    "steer acceleration (rad/s^2)",
+    "fork acceleration (m/s^2)",
+    "front wheel spin acceleration (rad/s^2)",
+    "swingarm acceleration (rad/s^2)",
+    "rear wheel spin acceleration (rad/s^2)",
+    "front lagged slip ratio minus slip ratio (-)",
+    "front lagged tan(slip angle) minus tan(slip angle) (-)",
+    "rear lagged slip ratio minus slip ratio (-)",
+    "rear lagged tan(slip angle) minus tan(slip angle) (-)",
+];
+
+/// Why no steady turn was found.
+#[derive(Debug, thiserror::Error)]
+pub enum CorneringError {
+    /// Speed, radius or roll not usable.
+    #[error("{0}")]
+    Invalid(String),
+    /// No straight run to start from.
+    #[error(transparent)]
+    Trim(#[from] TrimError),
+    /// The continuation stopped short of the turn.
+    #[error(
+        "no steady turn at {speed} m/s {target}: the continuation from straight running \
+         reached {reached_percent:.1} % of the way ({reached}), where the {equation} stayed at \
+         {residual:.3e}{loads}"
+    )]
+    NoSteadyTurn {
+        /// Speed (m/s).
+        speed: f64,
+        /// The turn asked for, in words.
+        target: String,
+        /// How far the continuation got (0–100 %).
+        reached_percent: f64,
+        /// The last turn solved, in words.
+        reached: String,
+        /// The equation left unsolved.
+        equation: &'static str,
+        /// Its residual.
+        residual: f64,
+        /// The tyre loads at the last turn solved, in words.
+        loads: String,
+    },
+    /// The model could not be evaluated.
+    #[error("model: {0}")]
+    Model(#[from] ModelError),
+}
+
+/// One tyre in a steady turn (ISO-W forces at its contact point).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurnTyre {
+    /// Radial load (N).
+    pub fz: f64,
+    /// Longitudinal force (N).
+    pub fx: f64,
+    /// Lateral force (N).
+    pub fy: f64,
+    /// Aligning moment (N m).
+    pub mz: f64,
+    /// Overturning moment (N m).
+    pub mx: f64,
+    /// Slip ratio κ (-).
+    pub kappa: f64,
+    /// Slip angle α (rad).
+    pub alpha: f64,
+    /// Camber (inclination) angle γ (rad).
+    pub camber: f64,
+}
+
+/// A steady turn.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteadyTurn {
+    /// Speed of the rear-frame origin (m/s).
+    pub speed: f64,
+    /// Path radius V / r (m; + left turn). Infinite for straight running.
+    pub radius: f64,
+    /// Yaw rate r (rad/s).
+    pub yaw_rate: f64,
+    /// Roll angle φ (rad; + leans right).
+    pub roll: f64,
+    /// Steer angle δ (rad; + turns left).
+    pub steer: f64,
+    /// Pitch θ (rad; + nose down).
+    pub pitch: f64,
+    /// Sideslip β of the rear-frame origin's velocity from the heading (rad; + to the left).
+    pub sideslip: f64,
+    /// Steer torque the rider holds (N m, about the steer axis; + turns the front left).
+    pub steer_torque: f64,
+    /// Drive torque on the rear wheel (N m).
+    pub drive_torque: f64,
+    /// Reduced state.
+    pub state: Vec<f64>,
+    /// Front tyre.
+    pub front: TurnTyre,
+    /// Rear tyre.
+    pub rear: TurnTyre,
+    /// Largest |entry| of the reduced right-hand side at the solution.
+    pub residual_norm: f64,
+    /// Newton iterations over the whole continuation.
+    pub iterations: usize,
+}
+
+impl SteadyTurn {
+    /// Lateral acceleration V² / R = V·r (m/s²).
+    pub fn lateral_acceleration(&self) -> f64 {
+        self.speed * self.yaw_rate
+    }
+}
+
+const N: usize = 15;
+
+/// Unknown indices.
+mod unknown {
+    pub const Z: usize = 0;
+    /// Roll, or the path curvature 1/R when the roll is given.
+    pub const ROLL_OR_CURVATURE: usize = 1;
+    pub const PITCH: usize = 2;
+    pub const STEER: usize = 3;
+    pub const FORK: usize = 4;
+    pub const SWINGARM: usize = 5;
+    pub const SIDESLIP: usize = 6;
+    pub const FRONT_SPIN: usize = 7;
+    pub const REAR_SPIN: usize = 8;
+    pub const LAGS: usize = 9;
+    pub const STEER_TORQUE: usize = 13;
+    pub const DRIVE_TORQUE: usize = 14;
+}
+
+/// Which of roll and curvature is given, and its value.
+#[derive(Debug, Clone, Copy)]
+enum Given {
+    Curvature(f64),
+    Roll(f64),
+}
+
+struct Problem<'a> {
+    model: &'a MotorcycleModel,
+    ws: ModelWorkspace,
+    speed: f64,
+    x: Vec<f64>,
+    xdot: Vec<f64>,
+}
+
+impl Problem<'_> {
+    /// (roll, curvature) of the unknowns `p` for `given`.
+    fn roll_and_curvature(p: &[f64], given: Given) -> (f64, f64) {
+        match given {
+            Given::Curvature(c) => (p[unknown::ROLL_OR_CURVATURE], c),
+            Given::Roll(phi) => (phi, p[unknown::ROLL_OR_CURVATURE]),
+        }
+    }
+
+    /// Fills the reduced state and the inputs for the unknowns `p`.
+    fn state(&mut self, p: &[f64], given: Given) -> Inputs {
+        use unknown as u;
+        let (roll, curvature) = Self::roll_and_curvature(p, given);
+        let v = self.speed;
+        let body_from_ground = (Rotation3::from_axis_angle(&Vector3::x_axis(), roll)
+            * Rotation3::from_axis_angle(&Vector3::y_axis(), p[u::PITCH]))
+        .inverse();
+        let omega = body_from_ground * Vector3::new(0.0, 0.0, v * curvature);
+        let beta = p[u::SIDESLIP];
+        let vel = body_from_ground * Vector3::new(v * beta.cos(), v * beta.sin(), 0.0);
+        let x = &mut self.x;
+        x.fill(0.0);
+        x[reduced::Z] = p[u::Z];
+        x[reduced::ROLL] = roll;
+        x[reduced::PITCH] = p[u::PITCH];
+        x[reduced::STEER] = p[u::STEER];
+        x[reduced::FORK] = p[u::FORK];
+        x[reduced::SWINGARM] = p[u::SWINGARM];
+        x[reduced::OMEGA_X] = omega.x;
+        x[reduced::OMEGA_Y] = omega.y;
+        x[reduced::OMEGA_Z] = omega.z;
+        x[reduced::U_X] = vel.x;
+        x[reduced::U_Y] = vel.y;
+        x[reduced::U_Z] = vel.z;
+        x[reduced::FRONT_SPIN_RATE] = p[u::FRONT_SPIN];
+        x[reduced::REAR_SPIN_RATE] = p[u::REAR_SPIN];
+        x[reduced::FRONT_KAPPA..=reduced::REAR_TAN_ALPHA].copy_from_slice(&p[u::LAGS..u::LAGS + 4]);
+        Inputs {
+            steer_torque: p[u::STEER_TORQUE],
+            drive_torque: p[u::DRIVE_TORQUE],
+            ..Inputs::default()
+        }
+    }
+
+    fn residual(&mut self, p: &[f64], given: Given) -> Result<Vec<f64>, ModelError> {
+        let inputs = self.state(p, given);
+        self.model
+            .f_reduced(&mut self.ws, &self.x, &inputs, &mut self.xdot)?;
+        let mut r = Vec::with_capacity(N);
+        r.extend_from_slice(&self.xdot[reduced::V..reduced::FRONT_KAPPA]);
+        for c in [self.ws.front_contact(), self.ws.rear_contact()] {
+            let (kappa, tan_alpha) = c.map_or((0.0, 0.0), |c| (c.slips.kappa, c.slips.alpha.tan()));
+            r.push(kappa);
+            r.push(tan_alpha);
+        }
+        for (k, lag) in p[unknown::LAGS..unknown::LAGS + 4].iter().enumerate() {
+            r[11 + k] = lag - r[11 + k];
+        }
+        Ok(r)
+    }
+
+    /// Typical sizes of the unknowns (the roll's 0.1 rad, or a curvature of 0.02 1/m).
+    fn scales(&self, given: Given) -> [f64; N] {
+        let r_min = self
+            .model
+            .front_tyre
+            .torus
+            .unloaded_radius
+            .min(self.model.rear_tyre.torus.unloaded_radius);
+        let spin = (self.speed / r_min).max(1.0);
+        let second = match given {
+            Given::Curvature(_) => 0.1,
+            Given::Roll(_) => 0.02,
+        };
+        [
+            0.01, second, 0.01, 0.01, 0.01, 0.01, 0.01, spin, spin, 0.01, 0.01, 0.01, 0.01, 10.0,
+            10.0,
+        ]
+    }
+}
+
+/// The unknowns of a straight-running trim (roll or curvature 0).
+fn from_straight(t: &StraightTrim) -> Vec<f64> {
+    let x = &t.state;
+    let mut p = vec![0.0; N];
+    p[unknown::Z] = x[reduced::Z];
+    p[unknown::PITCH] = x[reduced::PITCH];
+    p[unknown::FORK] = x[reduced::FORK];
+    p[unknown::SWINGARM] = x[reduced::SWINGARM];
+    p[unknown::FRONT_SPIN] = x[reduced::FRONT_SPIN_RATE];
+    p[unknown::REAR_SPIN] = x[reduced::REAR_SPIN_RATE];
+    p[unknown::LAGS..unknown::LAGS + 4]
+        .copy_from_slice(&x[reduced::FRONT_KAPPA..=reduced::REAR_TAN_ALPHA]);
+    p[unknown::DRIVE_TORQUE] = t.drive_torque;
+    p
+}
+
+/// The unknowns of a solved turn for `turn`'s kind (roll, or curvature).
+fn from_turn(t: &SteadyTurn, kind: Turn, speed: f64) -> Vec<f64> {
+    let x = &t.state;
+    let mut p = vec![0.0; N];
+    let ratio = speed / t.speed;
+    p[unknown::Z] = x[reduced::Z];
+    p[unknown::ROLL_OR_CURVATURE] = match kind {
+        Turn::Radius(_) => t.roll,
+        Turn::Roll(_) => 1.0 / t.radius,
+    };
+    p[unknown::PITCH] = t.pitch;
+    p[unknown::STEER] = t.steer;
+    p[unknown::FORK] = x[reduced::FORK];
+    p[unknown::SWINGARM] = x[reduced::SWINGARM];
+    p[unknown::SIDESLIP] = t.sideslip;
+    p[unknown::FRONT_SPIN] = x[reduced::FRONT_SPIN_RATE] * ratio;
+    p[unknown::REAR_SPIN] = x[reduced::REAR_SPIN_RATE] * ratio;
+    p[unknown::LAGS..unknown::LAGS + 4]
+        .copy_from_slice(&x[reduced::FRONT_KAPPA..=reduced::REAR_TAN_ALPHA]);
+    p[unknown::STEER_TORQUE] = t.steer_torque;
+    p[unknown::DRIVE_TORQUE] = t.drive_torque;
+    p
+}
+
+fn check(speed: f64, turn: Turn) -> Result<(), CorneringError> {
+    if !(speed.is_finite() && speed > 0.0) {
+        return Err(CorneringError::Invalid(format!(
+            "speed {speed} m/s: expected a finite speed > 0"
+        )));
+    }
+    match turn {
+        Turn::Radius(r) if !(r.is_finite() && r != 0.0) => Err(CorneringError::Invalid(format!(
+            "radius {r} m: expected a finite radius, not 0 (+ left, − right)"
+        ))),
+        Turn::Roll(phi) if !(phi.is_finite() && phi.abs() < 1.5) => {
+            Err(CorneringError::Invalid(format!(
+                "roll {:.1} deg: expected a finite roll angle below 86 deg",
+                phi.to_degrees()
+            )))
+        }
+        _ => Ok(()),
+    }
+}
+
+fn describe(turn: Turn) -> String {
+    match turn {
+        Turn::Radius(r) => format!("on a {:.2} m {} turn", r.abs(), side(r)),
+        Turn::Roll(phi) => format!("at {:.2} deg roll", phi.to_degrees()),
+    }
+}
+
+fn side(radius: f64) -> &'static str {
+    if radius > 0.0 {
+        "left"
+    } else {
+        "right"
+    }
+}
+
+/// The steady turn of `model` at `speed` (m/s) fixed by `turn`, by continuation from straight
+/// running (see the module docs).
+pub fn steady_turn(
+    model: &MotorcycleModel,
+    speed: f64,
+    turn: Turn,
+) -> Result<SteadyTurn, CorneringError> {
+    check(speed, turn)?;
+    let straight = straight_trim(model, speed)?;
+    continuation(model, speed, turn, from_straight(&straight))
+}
+
+/// The steady turn at `speed` fixed by `turn`, Newton started from the solved turn `near`
+/// (e.g. the previous speed of a sweep, or a slightly different radius); the full continuation
+/// of [`steady_turn`] when that does not converge.
+pub fn steady_turn_near(
+    model: &MotorcycleModel,
+    speed: f64,
+    turn: Turn,
+    near: &SteadyTurn,
+) -> Result<SteadyTurn, CorneringError> {
+    check(speed, turn)?;
+    let mut problem = Problem {
+        model,
+        ws: ModelWorkspace::new(model),
+        speed,
+        x: vec![0.0; reduced::N],
+        xdot: vec![0.0; reduced::N],
+    };
+    let given = given_at(turn, 1.0);
+    let p0 = from_turn(near, turn, speed);
+    let scale = problem.scales(given);
+    match solve(
+        |p| problem.residual(p, given),
+        &p0,
+        &scale,
+        &NewtonOptions::default(),
+    ) {
+        Ok((p, its)) => finish(&mut problem, &p, given, its),
+        Err(_) => steady_turn(model, speed, turn),
+    }
+}
+
+/// The given value a fraction `s` of the way from straight running to `turn`.
+fn given_at(turn: Turn, s: f64) -> Given {
+    match turn {
+        Turn::Radius(r) => Given::Curvature(s / r),
+        Turn::Roll(phi) => Given::Roll(s * phi),
+    }
+}
+
+fn continuation(
+    model: &MotorcycleModel,
+    speed: f64,
+    turn: Turn,
+    start: Vec<f64>,
+) -> Result<SteadyTurn, CorneringError> {
+    let mut problem = Problem {
+        model,
+        ws: ModelWorkspace::new(model),
+        speed,
+        x: vec![0.0; reduced::N],
+        xdot: vec![0.0; reduced::N],
+    };
+    let scale = problem.scales(given_at(turn, 1.0));
+    let opts = NewtonOptions::default();
+    // (s, p) of the last two solutions
+    let mut last: (f64, Vec<f64>) = (0.0, start);
+    let mut before: Option<(f64, Vec<f64>)> = None;
+    let mut step: f64 = 0.125;
+    let mut iterations = 0;
+    loop {
+        let s = (last.0 + step).min(1.0);
+        let guess: Vec<f64> = match &before {
+            Some((s0, p0)) => {
+                let t = (s - last.0) / (last.0 - s0);
+                last.1
+                    .iter()
+                    .zip(p0)
+                    .map(|(a, b)| a + t * (a - b))
+                    .collect()
+            }
+            None => last.1.clone(),
+        };
+        let given = given_at(turn, s);
+        match solve(|p| problem.residual(p, given), &guess, &scale, &opts) {
+            Ok((p, its)) => {
+                iterations += its;
+                if s >= 1.0 {
+                    return finish(&mut problem, &p, given, iterations);
+                }
+                if its <= 4 {
+                    step = (2.0 * step).min(0.25);
+                }
+                before = Some(std::mem::replace(&mut last, (s, p)));
+            }
+            Err(stuck) => {
+                step *= 0.5;
+                if step >= MIN_STEP {
+                    continue;
+                }
+                let (equation, residual) = match stuck {
+                    Stuck::Equation {
+                        equation, residual, ..
+                    } => (EQUATIONS[equation], residual),
+                    Stuck::Model(e) => return Err(CorneringError::Model(e)),
+                };
+                let reached_given = given_at(turn, last.0);
+                let solved = finish(&mut problem, &last.1, reached_given, 0).ok();
+                let reached = match &solved {
+                    Some(t) if last.0 > 0.0 => format!(
+                        "radius {:.2} m, roll {:.1} deg",
+                        t.radius,
+                        t.roll.to_degrees()
+                    ),
+                    _ => "straight running".to_string(),
+                };
+                let loads = solved.map_or(String::new(), |t| {
+                    format!(
+                        "; tyre loads there front {:.1} N, rear {:.1} N, lateral forces front \
+                         {:.1} N, rear {:.1} N",
+                        t.front.fz, t.rear.fz, t.front.fy, t.rear.fy
+                    )
+                });
+                return Err(CorneringError::NoSteadyTurn {
+                    speed,
+                    target: describe(turn),
+                    reached_percent: 100.0 * last.0,
+                    reached,
+                    equation,
+                    residual,
+                    loads,
+                });
+            }
+        }
+    }
+}
+
+fn tyre(c: &crate::tyre::contact::TyreContact) -> TurnTyre {
+    TurnTyre {
+        fz: c.fz,
+        fx: c.output.fx,
+        fy: c.output.fy,
+        mz: c.output.mz,
+        mx: c.output.mx,
+        kappa: c.slips.kappa,
+        alpha: c.slips.alpha,
+        camber: c.slips.gamma,
+    }
+}
+
+fn finish(
+    problem: &mut Problem<'_>,
+    p: &[f64],
+    given: Given,
+    iterations: usize,
+) -> Result<SteadyTurn, CorneringError> {
+    problem.residual(p, given)?;
+    let (roll, curvature) = Problem::roll_and_curvature(p, given);
+    let (front, rear) = match (problem.ws.front_contact(), problem.ws.rear_contact()) {
+        (Some(f), Some(r)) => (tyre(f), tyre(r)),
+        _ => unreachable!("evaluate always stores both contacts"),
+    };
+    let residual_norm = problem.xdot.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
+    Ok(SteadyTurn {
+        speed: problem.speed,
+        radius: 1.0 / curvature,
+        yaw_rate: problem.speed * curvature,
+        roll,
+        steer: p[unknown::STEER],
+        pitch: p[unknown::PITCH],
+        sideslip: p[unknown::SIDESLIP],
+        steer_torque: p[unknown::STEER_TORQUE],
+        drive_torque: p[unknown::DRIVE_TORQUE],
+        state: problem.x.clone(),
+        front,
+        rear,
+        residual_norm,
+        iterations,
+    })
+}
