@@ -1,9 +1,11 @@
 //! Subcommands of the `wobble` binary.
 
 mod batch;
+mod corner_cmd;
 mod files;
 mod modes_cmd;
 mod output;
+mod speeds;
 mod sweep_cmd;
 mod sweep_plot;
 mod trim_cmd;
@@ -61,6 +63,8 @@ enum Command {
     Tyre(tyre_cmd::TyreArgs),
     /// Straight-running trim of a motorcycle at one speed: loads, sag, pitch, drive torque.
     Trim(trim_cmd::TrimArgs),
+    /// Steady turns over speed at given path radii or roll angles: steer torque, roll, steer.
+    Corner(corner_cmd::CornerArgs),
     /// Eigenvalues of straight running at one speed, with mode names and shapes.
     Modes(modes_cmd::ModesArgs),
     /// Eigenvalues over a range of speeds: named, tracked modes, critical speeds, CSV, plots.
@@ -72,6 +76,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
         Command::Tyre(args) => tyre_cmd::run(args),
         Command::Trim(args) => trim_cmd::run(args),
+        Command::Corner(args) => corner_cmd::run(args),
         Command::Modes(args) => modes_cmd::run(args),
         Command::Sweep(args) => sweep_cmd::run(args),
     }

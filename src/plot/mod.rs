@@ -15,6 +15,7 @@
 //! - `draw`: drawing on any plotters backend; `render`: the PNG and SVG files.
 
 mod axis;
+pub mod cornering;
 mod draw;
 mod figure;
 mod font;
@@ -28,6 +29,7 @@ pub mod tyre;
 
 use std::path::PathBuf;
 
+pub use cornering::{cornering_figures, CorneringCurve, CorneringPoint};
 pub use figure::{
     Align, Axis, ColorBar, ColorScheme, Figure, Legend, LegendPos, Line, Marker, Note, Rgb, Series,
     Shade, ShadeAxis, Style,
