@@ -10,7 +10,7 @@ use std::time::Instant;
 use nalgebra::DMatrix;
 use wobble::analysis::eigen::{eigen_unbalanced, eigen_without_frozen};
 use wobble::analysis::linearize::{linearize_straight, Jacobians};
-use wobble::analysis::straight::MotorcycleStraight;
+use wobble::analysis::running::MotorcycleStraight;
 use wobble::analysis::sweep::{sweep, SpeedModel};
 use wobble::analysis::trim::{straight_trim, straight_trim_near, TrimOptions};
 use wobble::model::MotorcycleModel;

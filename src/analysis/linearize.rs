@@ -228,33 +228,45 @@ pub enum Jacobians {
 }
 
 /// The light-motorcycle-type model's reduced right-hand side linearized about a straight-running
-/// trim: A (21 × 21, [`crate::model::StateLayout::reduced`]) and, with
-/// [`Jacobians::StatesAndInputs`], B (21 × 4: steer torque, drive torque, front brake, rear
-/// brake), with steps from [`crate::model::reduced_state_scales`].
+/// trim: [`linearize_reduced`] at its state and drive torque.
 pub fn linearize_straight(
     model: &crate::model::MotorcycleModel,
     trim: &crate::analysis::trim::StraightTrim,
     jacobians: Jacobians,
 ) -> Result<Linearization, LinearizeError<crate::model::ModelError>> {
+    let inputs = crate::model::Inputs {
+        drive_torque: trim.drive_torque,
+        ..Default::default()
+    };
+    linearize_reduced(model, &trim.state, &inputs, jacobians)
+}
+
+/// The motorcycle's reduced right-hand side linearized about the reduced state `state` and
+/// `inputs` (a straight trim or a steady turn): A (21 × 21,
+/// [`crate::model::StateLayout::reduced`]) and, with [`Jacobians::StatesAndInputs`], B (21 × 4:
+/// steer torque, drive torque, front brake, rear brake), with steps from
+/// [`crate::model::reduced_state_scales`].
+pub fn linearize_reduced(
+    model: &crate::model::MotorcycleModel,
+    state: &[f64],
+    inputs: &crate::model::Inputs,
+    jacobians: Jacobians,
+) -> Result<Linearization, LinearizeError<crate::model::ModelError>> {
     use crate::model::{reduced_state_scales, Inputs, ModelWorkspace};
     let mut ws = ModelWorkspace::new(model);
-    let u0 = Inputs {
-        drive_torque: trim.drive_torque,
-        ..Inputs::default()
-    }
-    .to_array();
+    let u0 = inputs.to_array();
     let inputs = match jacobians {
         Jacobians::StatesAndInputs => Inputs::N,
         Jacobians::StatesOnly => 0,
     };
     linearize(
         |x: &[f64], u: &[f64], out: &mut [f64]| {
-            // the inputs not differentiated keep their trim values
+            // the inputs not differentiated keep their operating values
             let mut all = u0;
             all[..u.len()].copy_from_slice(u);
             model.f_reduced(&mut ws, x, &Inputs::from_slice(&all), out)
         },
-        &trim.state,
+        state,
         &u0[..inputs],
         &reduced_state_scales(),
         &[1.0; Inputs::N][..inputs],

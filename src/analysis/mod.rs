@@ -6,6 +6,6 @@ pub mod eigen;
 pub mod linearize;
 pub mod modes;
 pub mod newton;
-pub mod straight;
+pub mod running;
 pub mod sweep;
 pub mod trim;

@@ -31,6 +31,14 @@
 //! change branch with the shapes. Names do not depend on the speed range swept beyond the
 //! window. [`Sweep::branches`] gives each branch the name it carries at most of its speeds.
 //!
+//! In a steady turn the shapes mix lateral and in-plane motion and stop being a reliable guide;
+//! a model that can give a *naming path* ([`SpeedModel::naming_path`]: straight running, then
+//! the turn reached in steps, at one speed) has its modes tracked along that path at every
+//! speed, each keeping the name it had in straight running at that speed
+//! ([`track_inheriting`]), so weave and wobble in a turn are the modes that were weave and
+//! wobble upright — and `wobble modes` in a turn names them the same way. The speeds are then
+//! independent (run in parallel, one path each); branches over speed are only linked.
+//!
 //! # Critical speeds
 //!
 //! Where a uniquely named branch's real part changes sign between neighbouring speeds, the
@@ -119,7 +127,11 @@ pub struct SpeedPoint {
     pub frozen: Vec<&'static str>,
 }
 
-/// A model whose straight running can be analysed at any speed.
+/// The points of a naming path (straight running first, the operating point last) and the
+/// operating point's equilibrium.
+pub type NamingPath<W> = (Vec<SpeedPoint>, W);
+
+/// A model whose straight running (or steady turn) can be analysed at any speed.
 pub trait SpeedModel: Sync {
     /// What carries over from one speed to the next (a trim to start from).
     type Warm: Clone + Send + Sync;
@@ -133,6 +145,14 @@ pub trait SpeedModel: Sync {
         speed: f64,
         warm: Option<&Self::Warm>,
     ) -> Result<(SpeedPoint, Self::Warm), Self::Error>;
+
+    /// Points at `speed` leading from an operating point whose modes are named well by their
+    /// shapes (straight running) to this model's operating point, the last one being it, with
+    /// that point's equilibrium. When given, the modes at each speed inherit their names along
+    /// this path (see the module docs); `None` (the default): names come from the shapes.
+    fn naming_path(&self, _speed: f64) -> Option<Result<NamingPath<Self::Warm>, Self::Error>> {
+        None
+    }
 }
 
 /// A sweep's failure: the speed and why.
@@ -181,23 +201,49 @@ pub fn sweep<M: SpeedModel>(
     let mut sorted = speeds.to_vec();
     sorted.sort_by(f64::total_cmp);
     sorted.dedup();
-    let chunks: Vec<Vec<(SpeedPoint, M::Warm)>> = sorted
-        .par_chunks(CHUNK)
-        .map(|chunk| {
-            let mut out: Vec<(SpeedPoint, M::Warm)> = Vec::with_capacity(chunk.len());
-            for &speed in chunk {
-                let warm = out.last().map(|(_, w)| w);
-                let result = model
-                    .analyse(speed, warm)
-                    .map_err(|source| SweepError { speed, source })?;
-                out.push(result);
+    let named_by_path = sorted
+        .first()
+        .is_some_and(|&v| model.naming_path(v).is_some());
+    let results: Vec<(SpeedPoint, M::Warm)> = if named_by_path {
+        // every speed on its own: the path from straight running, names inherited along it
+        sorted
+            .par_iter()
+            .map(|&speed| {
+                let Some(path) = model.naming_path(speed) else {
+                    unreachable!("the model gave a naming path at the first speed");
+                };
+                let (mut path, warm) = path.map_err(|source| SweepError { speed, source })?;
+                track_inheriting(&mut path);
                 progress();
-            }
-            Ok(out)
-        })
-        .collect::<Result<_, _>>()?;
-    let (mut points, warms): (Vec<SpeedPoint>, Vec<M::Warm>) = chunks.into_iter().flatten().unzip();
-    let branches = track(&mut points);
+                let point = path.pop().expect("a path ends at its operating point");
+                Ok((point, warm))
+            })
+            .collect::<Result<_, _>>()?
+    } else {
+        let chunks: Vec<Vec<(SpeedPoint, M::Warm)>> = sorted
+            .par_chunks(CHUNK)
+            .map(|chunk| {
+                let mut out: Vec<(SpeedPoint, M::Warm)> = Vec::with_capacity(chunk.len());
+                for &speed in chunk {
+                    let warm = out.last().map(|(_, w)| w);
+                    let result = model
+                        .analyse(speed, warm)
+                        .map_err(|source| SweepError { speed, source })?;
+                    out.push(result);
+                    progress();
+                }
+                Ok(out)
+            })
+            .collect::<Result<_, _>>()?;
+        chunks.into_iter().flatten().collect()
+    };
+    let (mut points, warms): (Vec<SpeedPoint>, Vec<M::Warm>) = results.into_iter().unzip();
+    let branches = if named_by_path {
+        let count = link(&mut points);
+        branch_names(&points, count)
+    } else {
+        track(&mut points)
+    };
     let critical = critical_speeds(model, &points, &warms)?;
     Ok(Sweep {
         points,
@@ -209,6 +255,17 @@ pub fn sweep<M: SpeedModel>(
 /// Links the roots of neighbouring points into branches and settles the names (see the module
 /// docs); returns the name each branch carries at most of its speeds.
 pub fn track(points: &mut [SpeedPoint]) -> Vec<ModeName> {
+    let count = link(points);
+    settle_names(points, count);
+    branch_names(points, count)
+}
+
+/// Links the roots of neighbouring points into branches (sets [`Root::branch`], see the module
+/// docs); returns the number of branches. Names are left as they are.
+pub fn link(points: &mut [SpeedPoint]) -> usize {
+    for r in points.iter_mut().flat_map(|p| &mut p.roots) {
+        r.branch = usize::MAX;
+    }
     let mut next_branch = 0;
     for k in 0..points.len() {
         if k == 0 {
@@ -241,8 +298,39 @@ pub fn track(points: &mut [SpeedPoint]) -> Vec<ModeName> {
             next_branch += 1;
         }
     }
-    settle_names(points, next_branch);
-    branch_names(points, next_branch)
+    next_branch
+}
+
+/// Links the points into branches like [`track`], then gives every branch the name it has at
+/// its first point (so names set where shapes are clear carry along the whole path); a unique
+/// name already carried at a point by an inherited branch is not given to a branch that starts
+/// later (it takes `other`). Returns each branch's name.
+pub fn track_inheriting(points: &mut [SpeedPoint]) -> Vec<ModeName> {
+    let count = link(points);
+    settle_names(points, count);
+    let mut names: Vec<Option<ModeName>> = vec![None; count];
+    for p in points.iter_mut() {
+        let inherited: Vec<ModeName> = p
+            .roots
+            .iter()
+            .filter_map(|r| names[r.branch])
+            .filter(|n| n.is_unique())
+            .collect();
+        for r in &mut p.roots {
+            let name = *names[r.branch].get_or_insert_with(|| {
+                if r.name.is_unique() && inherited.contains(&r.name) {
+                    ModeName::Other
+                } else {
+                    r.name
+                }
+            });
+            r.name = name;
+        }
+    }
+    names
+        .into_iter()
+        .map(|n| n.unwrap_or(ModeName::Other))
+        .collect()
 }
 
 /// Half-width (points) of the window along a branch over which the shape names are pooled.

@@ -16,6 +16,7 @@ use wobble::plot::{cornering_figures, render, CorneringCurve, CorneringPoint};
 use super::files::write_replacing;
 use super::output::say;
 use super::speeds::{parse_list, parse_speeds};
+use super::turn_args::{describe, parse_turn};
 use super::vehicle_analysis::{load_vehicle, Vehicle};
 use super::Failure;
 
@@ -49,9 +50,9 @@ pub struct CornerArgs {
         required_unless_present = "lean_deg"
     )]
     radius: Option<String>,
-    /// Roll angle(s) instead of radii (deg of lean, > 0; the turn is to the left, `-` for a
-    /// right turn): `30` or `15,30,45`.
-    #[arg(long)]
+    /// Lean angle(s) instead of radii (deg; > 0 leans into a left turn, < 0 into a right
+    /// turn): `30` or `15,30,45`.
+    #[arg(long, allow_hyphen_values = true)]
     lean_deg: Option<String>,
     /// Speeds (m/s): `START:STOP:STEP` (STOP included) or a list `6,12,18`.
     #[arg(long)]
@@ -98,6 +99,12 @@ pub const COLUMNS: [&str; 23] = [
     "front_mz",
 ];
 
+/// Units of [`COLUMNS`].
+const UNITS: [&str; 23] = [
+    "m/s", "m", "deg", "deg", "N m", "N m", "deg", "N", "N", "N", "N", "rad/s", "m/s^2", "deg",
+    "deg", "deg", "deg", "deg", "-", "-", "N", "N", "N m",
+];
+
 fn row(t: &SteadyTurn) -> [f64; 23] {
     [
         t.speed,
@@ -135,10 +142,7 @@ struct Family {
 
 impl Family {
     fn label(&self) -> String {
-        match self.turn {
-            Turn::Radius(r) => format!("R = {r} m"),
-            Turn::Roll(phi) => format!("roll {:.1}°", phi.to_degrees()),
-        }
+        describe(Some(self.turn))
     }
 }
 
@@ -169,36 +173,20 @@ fn run_family(model: &MotorcycleModel, turn: Turn, speeds: &[f64]) -> Family {
 pub fn run(args: CornerArgs) -> Result<(), Failure> {
     let speeds = parse_speeds(&args.speeds)
         .map_err(|e| Failure::input(anyhow!("--speeds {}: {e}", args.speeds)))?;
-    let turns: Vec<Turn> = match (&args.radius, &args.lean_deg) {
-        (Some(text), _) => parse_list(text)
-            .and_then(|v| {
-                v.into_iter()
-                    .map(|r| {
-                        if r != 0.0 {
-                            Ok(Turn::Radius(r))
-                        } else {
-                            Err("a radius of 0 m".to_string())
-                        }
-                    })
-                    .collect()
-            })
-            .map_err(|e| Failure::input(anyhow!("--radius {text}: {e}")))?,
-        (None, Some(text)) => parse_list(text)
-            .and_then(|v| {
-                v.into_iter()
-                    .map(|d| {
-                        if d != 0.0 && d.abs() < 85.0 {
-                            // a positive lean is a left turn: roll < 0
-                            Ok(Turn::Roll(-d.to_radians()))
-                        } else {
-                            Err(format!("{d} deg: expected 0 < |lean| < 85 deg"))
-                        }
-                    })
-                    .collect()
-            })
-            .map_err(|e| Failure::input(anyhow!("--lean-deg {text}: {e}")))?,
+    let (flag, text, is_radius) = match (&args.radius, &args.lean_deg) {
+        (Some(t), _) => ("--radius", t, true),
+        (None, Some(t)) => ("--lean-deg", t, false),
         (None, None) => unreachable!("clap requires one of them"),
     };
+    let turns: Vec<Turn> = parse_list(text)
+        .and_then(|v| {
+            v.into_iter()
+                .map(|x| {
+                    parse_turn(is_radius, x)?.ok_or_else(|| "a lean of 0 deg is no turn".into())
+                })
+                .collect::<Result<_, String>>()
+        })
+        .map_err(|e| Failure::input(anyhow!("{flag} {text}: {e}")))?;
     let loaded = load_vehicle(&args.vehicle, &args.set)?;
     let Vehicle::Motorcycle(model) = &loaded.vehicle else {
         return Err(Failure::input(anyhow!(
@@ -307,24 +295,45 @@ fn plot(dir: &Path, vehicle: &str, families: &[Family]) -> anyhow::Result<usize>
     Ok(n)
 }
 
+/// One steady turn as a JSON object keyed by [`COLUMNS`], with the conventions.
+pub fn turn_json(vehicle: &str, t: &SteadyTurn) -> serde_json::Value {
+    let mut v = row_json(t);
+    v["vehicle"] = serde_json::json!(vehicle);
+    v["residual_norm"] = serde_json::json!(t.residual_norm);
+    v["conventions"] = serde_json::json!(CONVENTIONS);
+    v
+}
+
+fn row_json(t: &SteadyTurn) -> serde_json::Value {
+    serde_json::Value::Object(
+        COLUMNS
+            .iter()
+            .zip(row(t))
+            .map(|(k, v)| (k.to_string(), serde_json::json!(v)))
+            .collect(),
+    )
+}
+
+/// One steady turn as a table.
+pub fn turn_table(vehicle: &str, t: &SteadyTurn) {
+    say!(
+        "{vehicle}  steady turn at {:.3} m/s, radius {:.3} m ({} turn)",
+        t.speed,
+        t.radius,
+        if t.radius > 0.0 { "left" } else { "right" }
+    );
+    for ((name, unit), value) in COLUMNS.iter().zip(UNITS).zip(row(t)).skip(2) {
+        say!("  {name:<22} {value:>12.5} {unit}");
+    }
+    say!("  {:<22} {:>12.2e}", "residual", t.residual_norm);
+    say!("{CONVENTIONS}");
+}
+
 fn json(vehicle: &str, families: &[Family]) -> serde_json::Value {
     let fams: Vec<serde_json::Value> = families
         .iter()
         .map(|f| {
-            let turns: Vec<serde_json::Value> = f
-                .turns
-                .iter()
-                .map(|t| {
-                    let values = row(t);
-                    serde_json::Value::Object(
-                        COLUMNS
-                            .iter()
-                            .zip(values)
-                            .map(|(k, v)| (k.to_string(), serde_json::json!(v)))
-                            .collect(),
-                    )
-                })
-                .collect();
+            let turns: Vec<serde_json::Value> = f.turns.iter().map(row_json).collect();
             serde_json::json!({
                 "turn": f.label(),
                 "turns": turns,

@@ -9,6 +9,7 @@ mod speeds;
 mod sweep_cmd;
 mod sweep_plot;
 mod trim_cmd;
+mod turn_args;
 mod tyre_cmd;
 mod vehicle_analysis;
 

@@ -4,16 +4,18 @@ use std::path::PathBuf;
 
 use anyhow::anyhow;
 use clap::Args;
-use wobble::analysis::straight::MotorcycleStraight;
-use wobble::analysis::sweep::{track, Root, SpeedModel, SpeedPoint};
+use wobble::analysis::running::{MotorcycleStraight, MotorcycleTurning};
+use wobble::analysis::sweep::{track, track_inheriting, Root, SpeedModel, SpeedPoint};
 
 use super::output::say;
+use super::turn_args::{describe, TurnArgs};
 use super::vehicle_analysis::{check_speed, load_vehicle, Loaded, Vehicle};
 use super::Failure;
 
 /// Arguments of `wobble modes`.
 ///
-/// Trims the vehicle at the speed, linearizes it and prints every eigenvalue with its mode
+/// Trims the vehicle at the speed (straight running, or with `--radius` / `--lean-deg` a
+/// steady turn), linearizes it and prints every eigenvalue with its mode
 /// name (weave, wobble, rear-wobble, capsize, castor, bounce, pitch, front-hop, rear-hop,
 /// tyre-lag, other), frequency, damping ratio, stability and the dominant coordinates of the
 /// mode shape (magnitude and phase relative to steer, roll or pitch; lengths divided by the
@@ -35,33 +37,76 @@ pub struct ModesArgs {
     /// Override a number of the vehicle file: `path.to.key=value` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<String>,
+    #[command(flatten)]
+    turn: TurnArgs,
 }
 
 /// Runs `wobble modes`.
 pub fn run(args: ModesArgs) -> Result<(), Failure> {
     let loaded = load_vehicle(&args.vehicle, &args.set)?;
     check_speed("--speed", args.speed)?;
-    let point = match &loaded.vehicle {
-        Vehicle::Motorcycle(model) => analyse(&MotorcycleStraight::new(model), args.speed),
-        Vehicle::Bicycle(bike) => analyse(bike.as_ref(), args.speed),
-    }
-    .map_err(|e| Failure::analysis(anyhow!("{}: {e}", args.vehicle.display())))?;
+    let turn = args.turn.turns(true)?[0];
+    let fail = |e: &dyn std::fmt::Display| {
+        Failure::analysis(anyhow!(
+            "{} ({}): {e}",
+            args.vehicle.display(),
+            describe(turn)
+        ))
+    };
+    let (point, operating) = match (&loaded.vehicle, turn) {
+        (Vehicle::Motorcycle(model), None) => {
+            let (point, _) =
+                analyse(&MotorcycleStraight::new(model), args.speed).map_err(|e| fail(&e))?;
+            (point, describe(None))
+        }
+        (Vehicle::Motorcycle(model), Some(t)) => {
+            let (point, turn) =
+                analyse(&MotorcycleTurning::new(model, t), args.speed).map_err(|e| fail(&e))?;
+            let text = format!(
+                "steady turn R = {:.2} m, roll {:.2}°, steer {:.3}°, steer torque {:.3} N m",
+                turn.radius,
+                turn.roll.to_degrees(),
+                turn.steer.to_degrees(),
+                turn.steer_torque
+            );
+            (point, text)
+        }
+        (Vehicle::Bicycle(bike), None) => {
+            let (point, _) = analyse(bike.as_ref(), args.speed).map_err(|e| fail(&e))?;
+            (point, describe(None))
+        }
+        (Vehicle::Bicycle(_), Some(_)) => {
+            return Err(Failure::input(anyhow!(
+                "{}: steady turns need a motorcycle file (the benchmark bicycle is analysed \
+                 running straight)",
+                args.vehicle.display()
+            )))
+        }
+    };
     if args.json {
-        let text = serde_json::to_string_pretty(&json(&loaded, &point)).map_err(Failure::input)?;
+        let text = serde_json::to_string_pretty(&json(&loaded, &point, &operating))
+            .map_err(Failure::input)?;
         say!("{text}");
     } else {
-        table(&loaded, &point);
+        table(&loaded, &point, &operating);
     }
     Ok(())
 }
 
-/// The point at `speed` with names settled among its roots.
-fn analyse<M: SpeedModel>(model: &M, speed: f64) -> Result<SpeedPoint, M::Error> {
-    let (point, _) = model.analyse(speed, None)?;
+/// The point at `speed` with names settled among its roots (inherited along the model's naming
+/// path if it has one), and its equilibrium.
+fn analyse<M: SpeedModel>(model: &M, speed: f64) -> Result<(SpeedPoint, M::Warm), M::Error> {
+    if let Some(path) = model.naming_path(speed) {
+        let (mut path, warm) = path?;
+        track_inheriting(&mut path);
+        let point = path.pop().expect("a path ends at its operating point");
+        return Ok((point, warm));
+    }
+    let (point, warm) = model.analyse(speed, None)?;
     let mut points = [point];
     track(&mut points);
     let [point] = points;
-    Ok(point)
+    Ok((point, warm))
 }
 
 /// Dominant shape coordinates of `root`: (name, magnitude, phase in degrees).
@@ -83,9 +128,9 @@ fn stability(root: &Root) -> &'static str {
     }
 }
 
-fn table(loaded: &Loaded, point: &SpeedPoint) {
+fn table(loaded: &Loaded, point: &SpeedPoint, operating: &str) {
     say!(
-        "{}  straight running at {:.3} m/s ({:.1} km/h): {} degrees of freedom, {} states",
+        "{}  {operating} at {:.3} m/s ({:.1} km/h): {} degrees of freedom, {} states",
         loaded.name,
         point.speed,
         point.speed * 3.6,
@@ -132,7 +177,7 @@ fn table(loaded: &Loaded, point: &SpeedPoint) {
     }
 }
 
-fn json(loaded: &Loaded, point: &SpeedPoint) -> serde_json::Value {
+fn json(loaded: &Loaded, point: &SpeedPoint, operating: &str) -> serde_json::Value {
     let mut eigenvalues = Vec::new();
     for r in &point.roots {
         let shape: Vec<serde_json::Value> = shape_terms(r)
@@ -159,6 +204,7 @@ fn json(loaded: &Loaded, point: &SpeedPoint) -> serde_json::Value {
     serde_json::json!({
         "vehicle": loaded.name,
         "speed": point.speed,
+        "operating_point": operating,
         "dof": loaded.dof,
         "states": loaded.states,
         "frozen_states": point.frozen,

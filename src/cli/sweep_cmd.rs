@@ -8,18 +8,21 @@ use std::time::Instant;
 
 use anyhow::{anyhow, Context};
 use clap::Args;
+use wobble::analysis::cornering::Turn;
 use wobble::analysis::modes::ModeName;
-use wobble::analysis::straight::MotorcycleStraight;
+use wobble::analysis::running::{MotorcycleStraight, MotorcycleTurning};
 use wobble::analysis::sweep::{sweep, Root, SpeedModel, Sweep};
 
 use super::files::write_replacing;
 use super::output::say;
+use super::turn_args::{describe, round6, TurnArgs};
 use super::vehicle_analysis::{check_speed, load_vehicle, Loaded, Vehicle};
 use super::Failure;
 
 /// Arguments of `wobble sweep`.
 ///
-/// Runs the straight-running eigen analysis of `wobble modes` at every speed (in parallel),
+/// Runs the eigen analysis of `wobble modes` at every speed (in parallel), about straight
+/// running or, with `--radius` / `--lean-deg`, about steady turns (one sweep per value),
 /// tracks each mode over speed by the similarity of its shape so it keeps its name through
 /// crossings, and prints a summary per mode and the critical speeds where a mode's real part
 /// crosses zero (found by root bracketing between the sweep's speeds).
@@ -53,6 +56,15 @@ pub struct SweepArgs {
     /// Override a number of the vehicle file: `path.to.key=value` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<String>,
+    #[command(flatten)]
+    turn: TurnArgs,
+}
+
+/// One sweep of the run: the turn it is about and its result.
+struct Run {
+    turn: Option<Turn>,
+    sweep: Sweep,
+    seconds: f64,
 }
 
 /// Runs `wobble sweep`.
@@ -62,50 +74,124 @@ pub fn run(args: SweepArgs) -> Result<(), Failure> {
     for v in &speeds {
         check_speed("--speeds", *v)?;
     }
+    let turns = args.turn.turns(false)?;
     let loaded = load_vehicle(&args.vehicle, &args.set)?;
     let threads = args.threads.unwrap_or(0);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| Failure::input(anyhow!("--threads {threads}: {e}")))?;
-    let start = Instant::now();
-    let result = pool.install(|| match &loaded.vehicle {
-        Vehicle::Motorcycle(model) => run_sweep(&MotorcycleStraight::new(model), &speeds),
-        Vehicle::Bicycle(bike) => run_sweep(bike.as_ref(), &speeds),
-    });
-    let seconds = start.elapsed().as_secs_f64();
-    let result =
-        result.map_err(|e| Failure::analysis(anyhow!("{}: {e}", args.vehicle.display())))?;
-    if let Some(path) = &args.csv {
-        write_replacing(path, |tmp| write_csv(&result, tmp)).map_err(Failure::analysis)?;
+    let mut runs = Vec::with_capacity(turns.len());
+    for turn in &turns {
+        let start = Instant::now();
+        let result = pool.install(|| match (&loaded.vehicle, turn) {
+            (Vehicle::Motorcycle(model), None) => {
+                run_sweep(&MotorcycleStraight::new(model), &speeds)
+            }
+            (Vehicle::Motorcycle(model), Some(t)) => {
+                run_sweep(&MotorcycleTurning::new(model, *t), &speeds)
+            }
+            (Vehicle::Bicycle(bike), None) => run_sweep(bike.as_ref(), &speeds),
+            (Vehicle::Bicycle(_), Some(_)) => Err(anyhow!(
+                "steady turns need a motorcycle file (the benchmark bicycle is analysed \
+                 running straight)"
+            )),
+        });
+        let sweep = result.map_err(|e| {
+            Failure::analysis(anyhow!(
+                "{} ({}): {e}",
+                args.vehicle.display(),
+                describe(*turn)
+            ))
+        })?;
+        runs.push(Run {
+            turn: *turn,
+            sweep,
+            seconds: start.elapsed().as_secs_f64(),
+        });
     }
-    let mut figures = Vec::new();
+    let turning = turns.iter().any(|t| t.is_some());
+    if let Some(path) = &args.csv {
+        write_replacing(path, |tmp| write_csv(&runs, turning, tmp)).map_err(Failure::analysis)?;
+    }
+    let mut figures = 0;
     if let Some(dir) = &args.plot {
         let at = args
             .shape_speed
             .unwrap_or_else(|| 0.5 * (speeds_min(&speeds) + speeds_max(&speeds)));
-        figures =
-            super::sweep_plot::write(dir, &loaded.name, &result, at).map_err(Failure::analysis)?;
+        for r in &runs {
+            let sub = if runs.len() > 1 {
+                dir.join(slug(r.turn))
+            } else {
+                dir.clone()
+            };
+            let title = match r.turn {
+                None => loaded.name.clone(),
+                Some(_) => format!("{} ({})", loaded.name, describe(r.turn)),
+            };
+            figures += super::sweep_plot::write(&sub, &title, &r.sweep, at)
+                .map_err(Failure::analysis)?
+                .len();
+        }
+        if runs.len() > 1 {
+            figures +=
+                super::sweep_plot::write_turn_comparison(dir, &loaded.name, &runs_for_plot(&runs))
+                    .map_err(Failure::analysis)?
+                    .len();
+        }
     }
     if args.json {
-        let text =
-            serde_json::to_string_pretty(&json(&loaded, &result)).map_err(Failure::analysis)?;
+        let value = if runs.len() == 1 && !turning {
+            json(&loaded, &runs[0].sweep)
+        } else {
+            serde_json::json!({
+                "vehicle": loaded.name,
+                "turns": runs
+                    .iter()
+                    .map(|r| {
+                        let mut v = json(&loaded, &r.sweep);
+                        v["turn"] = serde_json::json!(describe(r.turn));
+                        v
+                    })
+                    .collect::<Vec<_>>(),
+            })
+        };
+        let text = serde_json::to_string_pretty(&value).map_err(Failure::analysis)?;
         say!("{text}");
     } else {
-        summary(&loaded, &result, seconds, pool.current_num_threads());
+        for r in &runs {
+            if turning {
+                say!("== {}", describe(r.turn));
+            }
+            summary(&loaded, &r.sweep, r.seconds, pool.current_num_threads());
+            say!("");
+        }
         if let Some(path) = &args.csv {
-            let rows: usize = result.points.iter().map(|p| p.roots.len()).sum();
+            let rows: usize = runs
+                .iter()
+                .flat_map(|r| &r.sweep.points)
+                .map(|p| p.roots.len())
+                .sum();
             say!("wrote {} ({rows} eigenvalue rows)", path.display());
         }
         if let Some(dir) = &args.plot {
-            say!(
-                "wrote {} figure files into {}",
-                figures.len(),
-                dir.display()
-            );
+            say!("wrote {figures} figure files into {}", dir.display());
         }
     }
     Ok(())
+}
+
+/// A directory name for a turn (`lean-30`, `radius-50`, `straight`).
+fn slug(turn: Option<Turn>) -> String {
+    match turn {
+        None => "straight".into(),
+        Some(Turn::Radius(r)) => format!("radius-{r}"),
+        Some(Turn::Roll(phi)) => format!("lean-{}", round6(-phi.to_degrees())),
+    }
+}
+
+fn runs_for_plot(runs: &[Run]) -> Vec<(String, &Sweep)> {
+    runs.iter().map(|r| (describe(r.turn), &r.sweep)).collect()
 }
 
 fn speeds_min(speeds: &[f64]) -> f64 {
@@ -128,20 +214,30 @@ fn run_sweep<M: SpeedModel>(model: &M, speeds: &[f64]) -> anyhow::Result<Sweep> 
     Ok(result?)
 }
 
-fn write_csv(sweep: &Sweep, path: &Path) -> anyhow::Result<()> {
+/// The CSV: `speed,mode,real,imag,frequency_hz,damping_ratio`, with a leading `turn` column
+/// (`R = 50 m`, `lean 30°`, `straight running`) when the run is about steady turns.
+fn write_csv(runs: &[Run], turning: bool, path: &Path) -> anyhow::Result<()> {
     let file =
         File::create(path).with_context(|| format!("{}: cannot create output", path.display()))?;
     let mut w = BufWriter::new(file);
     let io = |e: std::io::Error| anyhow!("{}: cannot write: {e}", path.display());
-    writeln!(w, "speed,mode,real,imag,frequency_hz,damping_ratio").map_err(io)?;
-    for p in &sweep.points {
-        for r in &p.roots {
-            writeln!(
-                w,
-                "{},{},{},{},{},{}",
-                p.speed, r.name, r.value.re, r.value.im, r.frequency_hz, r.damping_ratio
-            )
-            .map_err(io)?;
+    let lead = if turning { "turn," } else { "" };
+    writeln!(w, "{lead}speed,mode,real,imag,frequency_hz,damping_ratio").map_err(io)?;
+    for run in runs {
+        let lead = if turning {
+            format!("{},", describe(run.turn))
+        } else {
+            String::new()
+        };
+        for p in &run.sweep.points {
+            for r in &p.roots {
+                writeln!(
+                    w,
+                    "{lead}{},{},{},{},{},{}",
+                    p.speed, r.name, r.value.re, r.value.im, r.frequency_hz, r.damping_ratio
+                )
+                .map_err(io)?;
+            }
         }
     }
     w.flush().map_err(io)

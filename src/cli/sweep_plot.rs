@@ -2,9 +2,11 @@
 
 use std::path::{Path, PathBuf};
 
+use wobble::analysis::modes::ModeName;
 use wobble::analysis::sweep::{Root, SpeedPoint, Sweep};
 use wobble::plot::{
-    write_sweep_figures, ModeCurve, ModePoint, ModeShape, PlotError, ShapeComponent,
+    render, write_sweep_figures, ColorScheme, Figure, LegendPos, Line, ModeCurve, ModePoint,
+    ModeShape, PlotError, Series, ShapeComponent,
 };
 
 /// Smallest magnitude (relative to the largest coordinate) of a coordinate drawn in a phasor
@@ -90,4 +92,67 @@ fn shape(speed: f64, r: &Root) -> ModeShape {
 pub fn write(dir: &Path, vehicle: &str, sweep: &Sweep, at: f64) -> Result<Vec<PathBuf>, PlotError> {
     let shapes = nearest(sweep, at).map(shapes).unwrap_or_default();
     write_sweep_figures(dir, vehicle, &curves(sweep), &shapes)
+}
+
+/// A plotted quantity of an oscillatory root (`None` where it does not oscillate).
+type Quantity = fn(&Root) -> Option<f64>;
+
+/// The modes compared across turns.
+const COMPARED: [ModeName; 3] = [ModeName::Weave, ModeName::Wobble, ModeName::RearWobble];
+
+/// Writes `turns-frequency` and `turns-damping` into `dir`: weave, wobble and rear wobble over
+/// speed, one colour per turn (`runs`: label and sweep), one line style per mode.
+pub fn write_turn_comparison(
+    dir: &Path,
+    vehicle: &str,
+    runs: &[(String, &Sweep)],
+) -> Result<Vec<PathBuf>, PlotError> {
+    let mut written = Vec::new();
+    let figures: [(&str, &str, &str, Quantity); 2] = [
+        (
+            "turns-frequency",
+            "frequency",
+            "Frequency Im λ / 2π (Hz)",
+            |r| (r.value.im > 0.0).then_some(r.frequency_hz),
+        ),
+        (
+            "turns-damping",
+            "damping ratio",
+            "Damping ratio ζ (−)",
+            |r| (r.value.im > 0.0).then_some(r.damping_ratio),
+        ),
+    ];
+    for (stem, what, axis, get) in figures {
+        let mut fig = Figure::new(
+            format!("{vehicle}: {what} of weave and wobble in steady turns"),
+            "Speed (m/s)",
+            axis,
+        )
+        .with_subtitle("solid: weave, dashed: wobble, dotted: rear wobble; colour: the turn")
+        .with_colors(ColorScheme::Sequential)
+        .with_legend(LegendPos::Best, Some("Turn"));
+        for (k, (label, sweep)) in runs.iter().enumerate() {
+            let color = ColorScheme::Sequential.color(k, runs.len());
+            for (m, mode) in COMPARED.iter().enumerate() {
+                let points: Vec<(f64, f64)> = sweep
+                    .points
+                    .iter()
+                    .map(|p| {
+                        let y = p
+                            .roots
+                            .iter()
+                            .find(|r| r.name == *mode)
+                            .and_then(get)
+                            .unwrap_or(f64::NAN);
+                        (p.speed, y)
+                    })
+                    .collect();
+                let line = [Line::Solid, Line::Dashed, Line::Dotted][m];
+                let name = if m == 0 { label.clone() } else { String::new() };
+                fig.push(Series::line(name, points).with_line(line).with_color(color));
+            }
+        }
+        written.extend(render(&fig, dir, stem)?);
+    }
+    Ok(written)
 }

@@ -4,11 +4,14 @@ use std::path::PathBuf;
 
 use anyhow::anyhow;
 use clap::Args;
+use wobble::analysis::cornering::{steady_turn, Turn};
 use wobble::analysis::trim::{straight_trim, StraightTrim, TrimError};
 use wobble::model::MotorcycleModel;
 use wobble::vehicle::{load, VehicleSpec};
 
+use super::corner_cmd::{turn_json, turn_table};
 use super::output::say;
+use super::turn_args::TurnArgs;
 use super::Failure;
 
 /// Arguments of `wobble trim`.
@@ -30,6 +33,22 @@ pub struct TrimArgs {
     /// Override a number of the vehicle file: `path.to.key=value` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<String>,
+    #[command(flatten)]
+    turn: TurnArgs,
+}
+
+/// `wobble trim --radius R | --lean-deg D`: the steady turn at the speed.
+fn steady(args: &TrimArgs, model: &MotorcycleModel, turn: Turn) -> Result<(), Failure> {
+    let t = steady_turn(model, args.speed, turn)
+        .map_err(|e| Failure::analysis(anyhow!("{}: {e}", args.vehicle.display())))?;
+    if args.json {
+        let text = serde_json::to_string_pretty(&turn_json(&model.spec.name, &t))
+            .map_err(Failure::analysis)?;
+        say!("{text}");
+    } else {
+        turn_table(&model.spec.name, &t);
+    }
+    Ok(())
 }
 
 /// Runs `wobble trim`.
@@ -51,6 +70,9 @@ pub fn run(args: TrimArgs) -> Result<(), Failure> {
         )));
     }
     let model = MotorcycleModel::new(&spec).map_err(Failure::input)?;
+    if let Some(turn) = args.turn.turns(true)?[0] {
+        return steady(&args, &model, turn);
+    }
     let trim = straight_trim(&model, args.speed).map_err(|e| match e {
         TrimError::InvalidSpeed(_) => Failure::input(e),
         e => Failure::analysis(anyhow!("{}: {e}", args.vehicle.display())),

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use wobble::analysis::straight::BicycleStraight;
+use wobble::analysis::running::BicycleStraight;
 use wobble::model::MotorcycleModel;
 use wobble::vehicle::{load, VehicleSpec};
 

@@ -1,24 +1,29 @@
-//! Straight running at one speed as a [`SpeedModel`]: trim, linearization, eigenpairs and mode
-//! shapes, for the motorcycle ([`MotorcycleStraight`]) and the benchmark bicycle
+//! Running at one speed as a [`SpeedModel`]: the equilibrium, linearization, eigenpairs and
+//! mode shapes, for the motorcycle running straight ([`MotorcycleStraight`]) or in a steady turn
+//! ([`MotorcycleTurning`]) and for the benchmark bicycle running straight
 //! ([`BicycleStraight`]).
 
 use nalgebra::DMatrix;
 
+use super::cornering::{steady_turn, steady_turn_near, CorneringError, SteadyTurn, Turn};
 use super::eigen::{eigen, eigen_without_frozen, Complex64, EigenError, Eigenpair};
-use super::linearize::{linearize_straight, Jacobians, LinearizeError};
+use super::linearize::{linearize_reduced, Jacobians, LinearizeError};
 use super::modes::{Coordinate, ModeShape, NEUTRAL};
-use super::sweep::{Root, SpeedModel, SpeedPoint};
+use super::sweep::{NamingPath, Root, SpeedModel, SpeedPoint};
 use super::trim::{straight_trim, straight_trim_near, StraightTrim, TrimError, TrimOptions};
 use crate::model::knife_edge::{state as bike_state, KnifeEdgeBicycle, KnifeEdgeError};
-use crate::model::{reduced, ModelError, MotorcycleModel};
+use crate::model::{reduced, Inputs, ModelError, MotorcycleModel};
 use crate::vehicle::BenchmarkSpec;
 
-/// Why a straight-running analysis failed at a speed.
+/// Why the analysis failed at a speed.
 #[derive(Debug, thiserror::Error)]
-pub enum StraightError {
+pub enum RunningError {
     /// No trim.
     #[error(transparent)]
     Trim(#[from] TrimError),
+    /// No steady turn.
+    #[error(transparent)]
+    Cornering(#[from] CorneringError),
     /// The linearization failed.
     #[error("linearization: {0}")]
     Linearize(#[from] LinearizeError<ModelError>),
@@ -57,12 +62,146 @@ fn per_lambda(value: Complex64) -> Complex64 {
     }
 }
 
-/// The motorcycle of [`MotorcycleModel`] running straight: the trim continued from the
-/// neighbouring speed, the 21-state linearization, the frozen states removed (see
-/// [`eigen_without_frozen`]), the eigenpairs.
-pub struct MotorcycleStraight<'a> {
+/// The motorcycle's eigen analysis about an equilibrium: the 21-state linearization (A only),
+/// the frozen states removed (see [`eigen_without_frozen`]), the eigenpairs and their shapes.
+struct MotorcycleEigen<'a> {
     model: &'a MotorcycleModel,
     geometry: ShapeGeometry,
+}
+
+impl<'a> MotorcycleEigen<'a> {
+    fn new(model: &'a MotorcycleModel) -> Self {
+        let spec = &model.spec;
+        let g = &spec.geometry;
+        MotorcycleEigen {
+            model,
+            geometry: ShapeGeometry {
+                wheelbase: g.wheelbase,
+                x_front: spec.points.front_wheel_centre[0],
+                x_rear: spec.points.rear_wheel_centre[0],
+                fork_vertical: g.caster.cos(),
+                swingarm_vertical: g.swingarm_length * g.swingarm_angle.cos(),
+                r_front: model.front_tyre.torus.unloaded_radius,
+                r_rear: model.rear_tyre.torus.unloaded_radius,
+            },
+        }
+    }
+
+    /// The point at `speed` about the reduced `state` with `inputs`.
+    fn point(
+        &self,
+        speed: f64,
+        state: &[f64],
+        inputs: &Inputs,
+    ) -> Result<SpeedPoint, RunningError> {
+        let lin = linearize_reduced(self.model, state, inputs, Jacobians::StatesOnly)?;
+        let (pairs, frozen) = eigen_without_frozen(&lin.a)?;
+        let names = self.model.reduced_layout().names;
+        Ok(SpeedPoint {
+            speed,
+            roots: roots(&pairs, |p| self.geometry.shape(p)),
+            linearization_error: lin.error_estimate,
+            frozen: frozen.iter().map(|&i| names[i]).collect(),
+        })
+    }
+}
+
+/// The motorcycle running straight: the trim continued from the neighbouring speed, then the
+/// eigen analysis.
+pub struct MotorcycleStraight<'a>(MotorcycleEigen<'a>);
+
+impl<'a> MotorcycleStraight<'a> {
+    /// The analysis of `model`.
+    pub fn new(model: &'a MotorcycleModel) -> Self {
+        MotorcycleStraight(MotorcycleEigen::new(model))
+    }
+}
+
+/// The motorcycle in a steady turn of fixed radius or roll angle at every speed: the steady
+/// turn continued from the neighbouring speed ([`crate::analysis::cornering`]), then the eigen
+/// analysis about it.
+pub struct MotorcycleTurning<'a> {
+    eigen: MotorcycleEigen<'a>,
+    turn: Turn,
+}
+
+impl<'a> MotorcycleTurning<'a> {
+    /// The analysis of `model` in the turn `turn`.
+    pub fn new(model: &'a MotorcycleModel, turn: Turn) -> Self {
+        MotorcycleTurning {
+            eigen: MotorcycleEigen::new(model),
+            turn,
+        }
+    }
+}
+
+/// Steps from straight running to the turn on a naming path.
+pub const NAMING_STEPS: usize = 16;
+
+/// `turn` a fraction `s` of the way from straight running (curvature or roll scaled by s).
+fn part_of(turn: Turn, s: f64) -> Turn {
+    match turn {
+        Turn::Radius(r) => Turn::Radius(r / s),
+        Turn::Roll(phi) => Turn::Roll(s * phi),
+    }
+}
+
+fn turn_inputs(t: &SteadyTurn) -> Inputs {
+    Inputs {
+        steer_torque: t.steer_torque,
+        drive_torque: t.drive_torque,
+        ..Inputs::default()
+    }
+}
+
+impl MotorcycleTurning<'_> {
+    /// Straight running, then the turn in [`NAMING_STEPS`] steps, at `speed`; and the turn.
+    fn path(&self, speed: f64) -> Result<NamingPath<SteadyTurn>, RunningError> {
+        let model = self.eigen.model;
+        let trim = straight_trim(model, speed)?;
+        let straight = Inputs {
+            drive_torque: trim.drive_torque,
+            ..Inputs::default()
+        };
+        let mut out = vec![self.eigen.point(speed, &trim.state, &straight)?];
+        let mut previous: Option<SteadyTurn> = None;
+        for k in 1..=NAMING_STEPS {
+            let turn = part_of(self.turn, k as f64 / NAMING_STEPS as f64);
+            let t = match &previous {
+                Some(p) => steady_turn_near(model, speed, turn, p)?,
+                None => steady_turn(model, speed, turn)?,
+            };
+            out.push(self.eigen.point(speed, &t.state, &turn_inputs(&t))?);
+            previous = Some(t);
+        }
+        let turn = previous.expect("NAMING_STEPS > 0");
+        Ok((out, turn))
+    }
+}
+
+impl SpeedModel for MotorcycleTurning<'_> {
+    type Warm = SteadyTurn;
+    type Error = RunningError;
+
+    fn naming_path(&self, speed: f64) -> Option<Result<NamingPath<SteadyTurn>, RunningError>> {
+        Some(self.path(speed))
+    }
+
+    fn analyse(
+        &self,
+        speed: f64,
+        warm: Option<&SteadyTurn>,
+    ) -> Result<(SpeedPoint, SteadyTurn), RunningError> {
+        let model = self.eigen.model;
+        let turn = match warm {
+            Some(near) => steady_turn_near(model, speed, self.turn, near)?,
+            None => steady_turn(model, speed, self.turn)?,
+        };
+        Ok((
+            self.eigen.point(speed, &turn.state, &turn_inputs(&turn))?,
+            turn,
+        ))
+    }
 }
 
 /// Lengths that turn the reduced eigenvector into a [`ModeShape`].
@@ -80,26 +219,6 @@ struct ShapeGeometry {
     /// Unloaded radii (m).
     r_front: f64,
     r_rear: f64,
-}
-
-impl<'a> MotorcycleStraight<'a> {
-    /// The analysis of `model`.
-    pub fn new(model: &'a MotorcycleModel) -> Self {
-        let spec = &model.spec;
-        let g = &spec.geometry;
-        MotorcycleStraight {
-            model,
-            geometry: ShapeGeometry {
-                wheelbase: g.wheelbase,
-                x_front: spec.points.front_wheel_centre[0],
-                x_rear: spec.points.rear_wheel_centre[0],
-                fork_vertical: g.caster.cos(),
-                swingarm_vertical: g.swingarm_length * g.swingarm_angle.cos(),
-                r_front: model.front_tyre.torus.unloaded_radius,
-                r_rear: model.rear_tyre.torus.unloaded_radius,
-            },
-        }
-    }
 }
 
 impl ShapeGeometry {
@@ -149,27 +268,23 @@ impl ShapeGeometry {
 
 impl SpeedModel for MotorcycleStraight<'_> {
     type Warm = StraightTrim;
-    type Error = StraightError;
+    type Error = RunningError;
 
     fn analyse(
         &self,
         speed: f64,
         warm: Option<&StraightTrim>,
-    ) -> Result<(SpeedPoint, StraightTrim), StraightError> {
+    ) -> Result<(SpeedPoint, StraightTrim), RunningError> {
+        let model = self.0.model;
         let trim = match warm {
-            Some(near) => straight_trim_near(self.model, speed, near, &TrimOptions::default())?,
-            None => straight_trim(self.model, speed)?,
+            Some(near) => straight_trim_near(model, speed, near, &TrimOptions::default())?,
+            None => straight_trim(model, speed)?,
         };
-        let lin = linearize_straight(self.model, &trim, Jacobians::StatesOnly)?;
-        let (pairs, frozen) = eigen_without_frozen(&lin.a)?;
-        let names = self.model.reduced_layout().names;
-        let point = SpeedPoint {
-            speed,
-            roots: roots(&pairs, |p| self.geometry.shape(p)),
-            linearization_error: lin.error_estimate,
-            frozen: frozen.iter().map(|&i| names[i]).collect(),
+        let inputs = Inputs {
+            drive_torque: trim.drive_torque,
+            ..Inputs::default()
         };
-        Ok((point, trim))
+        Ok((self.0.point(speed, &trim.state, &inputs)?, trim))
     }
 }
 
@@ -213,9 +328,9 @@ impl BicycleStraight {
 
 impl SpeedModel for BicycleStraight {
     type Warm = ();
-    type Error = StraightError;
+    type Error = RunningError;
 
-    fn analyse(&self, speed: f64, _warm: Option<&()>) -> Result<(SpeedPoint, ()), StraightError> {
+    fn analyse(&self, speed: f64, _warm: Option<&()>) -> Result<(SpeedPoint, ()), RunningError> {
         let lin = self.bike.linearize(speed)?;
         let a = DMatrix::from_fn(4, 4, |i, j| lin.a[(i, j)]);
         let pairs = eigen(&a)?;

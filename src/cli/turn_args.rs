@@ -1,0 +1,75 @@
+//! `--radius` / `--lean-deg`: the steady turn an analysis is made about.
+
+use anyhow::anyhow;
+use clap::Args;
+use wobble::analysis::cornering::Turn;
+
+use super::speeds::parse_list;
+use super::Failure;
+
+/// The turn of `wobble trim`, `modes` and `sweep` (straight running when neither is given).
+#[derive(Debug, Args)]
+pub struct TurnArgs {
+    /// Analyse a steady turn of this path radius (m) instead of straight running; > 0 turns
+    /// left, < 0 right (a comma list with `sweep`: one sweep per radius).
+    #[arg(long, conflicts_with = "lean_deg", allow_hyphen_values = true)]
+    radius: Option<String>,
+    /// Analyse a steady turn at this lean (roll) angle (deg; > 0 leans into a left turn, < 0
+    /// into a right turn, 0 is straight running; a comma list with `sweep`).
+    #[arg(long, allow_hyphen_values = true)]
+    lean_deg: Option<String>,
+}
+
+impl TurnArgs {
+    /// The turns asked for (`None` = straight running); `single` refuses lists.
+    pub fn turns(&self, single: bool) -> Result<Vec<Option<Turn>>, Failure> {
+        let (flag, text) = match (&self.radius, &self.lean_deg) {
+            (Some(t), _) => ("--radius", t),
+            (None, Some(t)) => ("--lean-deg", t),
+            (None, None) => return Ok(vec![None]),
+        };
+        let values = parse_list(text).map_err(|e| Failure::input(anyhow!("{flag} {text}: {e}")))?;
+        if single && values.len() > 1 {
+            return Err(Failure::input(anyhow!(
+                "{flag} {text}: one value here (lists are for `wobble sweep` and `wobble corner`)"
+            )));
+        }
+        values
+            .into_iter()
+            .map(|v| parse_turn(flag == "--radius", v))
+            .collect::<Result<_, String>>()
+            .map_err(|e| Failure::input(anyhow!("{flag} {text}: {e}")))
+    }
+}
+
+/// A radius (m) or lean (deg) as a turn: a positive lean is a left turn (roll < 0); lean 0 is
+/// straight running.
+pub fn parse_turn(is_radius: bool, value: f64) -> Result<Option<Turn>, String> {
+    if is_radius {
+        if value == 0.0 {
+            Err("a radius of 0 m (+ left, − right)".into())
+        } else {
+            Ok(Some(Turn::Radius(value)))
+        }
+    } else if value == 0.0 {
+        Ok(None)
+    } else if value.abs() < 85.0 {
+        Ok(Some(Turn::Roll(-value.to_radians())))
+    } else {
+        Err(format!("{value} deg: expected |lean| < 85 deg"))
+    }
+}
+
+/// Words for a turn (`straight running`, `R = 50 m`, `lean 30°`).
+pub fn describe(turn: Option<Turn>) -> String {
+    match turn {
+        None => "straight running".into(),
+        Some(Turn::Radius(r)) => format!("R = {r} m"),
+        Some(Turn::Roll(phi)) => format!("lean {}°", round6(-phi.to_degrees())),
+    }
+}
+
+/// `x` rounded to 6 decimals (a lean given as 30 deg comes back from radians as 29.999…).
+pub fn round6(x: f64) -> f64 {
+    (x * 1e6).round() / 1e6
+}
