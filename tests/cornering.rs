@@ -197,3 +197,25 @@ fn beyond_the_grip_limit_there_is_no_steady_turn() {
     let cg = center_of_mass(&m.tree.model, &mut ws, &q[..11]);
     assert!(cg.z > 0.3, "{cg:?}");
 }
+
+#[test]
+fn large_leans_converge_when_the_tyres_have_the_grip() {
+    // the shipped rear tyre (seed 003 Appendix A) saturates near 0.75 g; with both tyres'
+    // friction scaled by LMUY = 1.6 the continuation reaches 50 and 55 degrees of lean
+    let mut spec = light_motorcycle::spec();
+    for tyre in [&mut spec.front_wheel.tyre, &mut spec.rear_wheel.tyre] {
+        tyre.overrides.insert("LMUY".into(), 1.6);
+    }
+    let m = MotorcycleModel::new(&spec).unwrap();
+    for lean in [50.0_f64, 55.0] {
+        let t = steady_turn(&m, 20.0, Turn::Roll(-lean.to_radians())).unwrap();
+        assert!(close(t.roll, -lean.to_radians(), 1e-12));
+        assert!(t.residual_norm < 1e-8, "{}", t.residual_norm);
+        let ay = t.lateral_acceleration() / m.spec.gravity;
+        println!(
+            "lean {lean} deg at 20 m/s: R {:.2} m, {ay:.3} g, steer torque {:.2} N m",
+            t.radius, t.steer_torque
+        );
+        assert!(ay > lean.to_radians().tan() * 0.8, "{ay} g");
+    }
+}
