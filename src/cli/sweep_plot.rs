@@ -101,7 +101,8 @@ type Quantity = fn(&Root) -> Option<f64>;
 const COMPARED: [ModeName; 3] = [ModeName::Weave, ModeName::Wobble, ModeName::RearWobble];
 
 /// Writes `turns-frequency` and `turns-damping` into `dir`: weave, wobble and rear wobble over
-/// speed, one colour per turn (`runs`: label and sweep), one line style per mode.
+/// speed, one colour per turn (`runs`: label and sweep), one line style per mode; a line breaks
+/// where its name moves to another tracked branch.
 pub fn write_turn_comparison(
     dir: &Path,
     vehicle: &str,
@@ -134,19 +135,18 @@ pub fn write_turn_comparison(
         for (k, (label, sweep)) in runs.iter().enumerate() {
             let color = ColorScheme::Sequential.color(k, runs.len());
             for (m, mode) in COMPARED.iter().enumerate() {
-                let points: Vec<(f64, f64)> = sweep
-                    .points
-                    .iter()
-                    .map(|p| {
-                        let y = p
-                            .roots
-                            .iter()
-                            .find(|r| r.name == *mode)
-                            .and_then(get)
-                            .unwrap_or(f64::NAN);
-                        (p.speed, y)
-                    })
-                    .collect();
+                // a gap where the name moves to another branch (two modes veering)
+                let mut points: Vec<(f64, f64)> = Vec::new();
+                let mut last_branch = None;
+                for p in &sweep.points {
+                    let root = p.roots.iter().find(|r| r.name == *mode);
+                    let branch = root.map(|r| r.branch);
+                    if last_branch.is_some() && branch != last_branch {
+                        points.push((p.speed, f64::NAN));
+                    }
+                    last_branch = branch;
+                    points.push((p.speed, root.and_then(get).unwrap_or(f64::NAN)));
+                }
                 let line = [Line::Solid, Line::Dashed, Line::Dotted][m];
                 let name = if m == 0 { label.clone() } else { String::new() };
                 fig.push(Series::line(name, points).with_line(line).with_color(color));
