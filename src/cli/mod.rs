@@ -50,7 +50,9 @@ impl Failure {
 /// wobble — motorcycle stability and eigenvalue analysis with Magic-Formula tyres.
 ///
 /// Units are SI throughout (N, m, rad, m/s, Pa); tyre quantities are in the ISO-W (TYDEX W)
-/// contact frame: x forward, y left, z up. Exit codes: 0 ok, 1 analysis failed, 2 bad input.
+/// contact frame: x forward, y left, z up. Signs (ISO 8855): roll > 0 leans right, steer and
+/// steer torque > 0 turn the front left, radius > 0 is a left turn (docs/conventions.md).
+/// Exit codes: 0 ok, 1 analysis failed, 2 bad input.
 #[derive(Debug, Parser)]
 #[command(name = "wobble", version, about, long_about)]
 pub struct Cli {
@@ -62,13 +64,13 @@ pub struct Cli {
 enum Command {
     /// Evaluate, batch-evaluate, plot or describe a Magic-Formula tyre property file (.tir).
     Tyre(tyre_cmd::TyreArgs),
-    /// Straight-running trim of a motorcycle at one speed: loads, sag, pitch, drive torque.
+    /// Trim of a motorcycle at one speed, straight or in a steady turn: loads, sag, torques.
     Trim(trim_cmd::TrimArgs),
     /// Steady turns over speed at given path radii or roll angles: steer torque, roll, steer.
     Corner(corner_cmd::CornerArgs),
-    /// Eigenvalues of straight running at one speed, with mode names and shapes.
+    /// Eigenvalues at one speed (straight or in a steady turn), with mode names and shapes.
     Modes(modes_cmd::ModesArgs),
-    /// Eigenvalues over a range of speeds: named, tracked modes, critical speeds, CSV, plots.
+    /// Eigenvalues over speed (straight or in turns): named, tracked modes, critical speeds.
     Sweep(sweep_cmd::SweepArgs),
 }
 
