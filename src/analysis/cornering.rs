@@ -198,7 +198,17 @@ struct Problem<'a> {
     xdot: Vec<f64>,
 }
 
-impl Problem<'_> {
+impl<'a> Problem<'a> {
+    fn new(model: &'a MotorcycleModel, speed: f64) -> Self {
+        Problem {
+            model,
+            ws: ModelWorkspace::new(model),
+            speed,
+            x: vec![0.0; reduced::N],
+            xdot: vec![0.0; reduced::N],
+        }
+    }
+
     /// (roll, curvature) of the unknowns `p` for `given`.
     fn roll_and_curvature(p: &[f64], given: Given) -> (f64, f64) {
         match given {
@@ -376,13 +386,7 @@ pub fn steady_turn_near(
     near: &SteadyTurn,
 ) -> Result<SteadyTurn, CorneringError> {
     check(speed, turn)?;
-    let mut problem = Problem {
-        model,
-        ws: ModelWorkspace::new(model),
-        speed,
-        x: vec![0.0; reduced::N],
-        xdot: vec![0.0; reduced::N],
-    };
+    let mut problem = Problem::new(model, speed);
     let given = given_at(turn, 1.0);
     let p0 = from_turn(near, turn, speed);
     let scale = problem.scales(given);
@@ -411,13 +415,7 @@ fn continuation(
     turn: Turn,
     start: Vec<f64>,
 ) -> Result<SteadyTurn, CorneringError> {
-    let mut problem = Problem {
-        model,
-        ws: ModelWorkspace::new(model),
-        speed,
-        x: vec![0.0; reduced::N],
-        xdot: vec![0.0; reduced::N],
-    };
+    let mut problem = Problem::new(model, speed);
     let scale = problem.scales(given_at(turn, 1.0));
     let opts = NewtonOptions::default();
     // (s, p) of the last two solutions

@@ -15,7 +15,7 @@
 //!
 //! Newton's method in scaled unknowns with a central-difference Jacobian, equilibrated residuals
 //! (each row divided by its largest scaled Jacobian entry, at every iterate) and a
-//! backtracking line search on the scaled residual norm. Continuation: the first solve is at
+//! backtracking line search on the scaled residual norm ([`crate::analysis::newton`]). Continuation: the first solve is at
 //! min(V, 1 m/s) from the design position; then the speed goes up in steps (halved on failure)
 //! from the previous solution. A failure names the equation with the largest remaining residual
 //! and the highest speed that was trimmed.
@@ -24,8 +24,7 @@
 //! sees); rear = shock travel from full extension (m of shock shortening). Both are therefore
 //! in [0, travel] when the suspension is within its stroke.
 
-use nalgebra::{DMatrix, DVector};
-
+use super::newton::{solve, NewtonOptions, Stuck};
 use crate::model::{reduced, Inputs, ModelError, ModelWorkspace, MotorcycleModel};
 use crate::multibody::center_of_mass;
 
@@ -229,100 +228,31 @@ impl Solver<'_> {
         Ok(r)
     }
 
-    fn jacobian(&mut self, p: &[f64; N], speed: f64) -> Result<DMatrix<f64>, ModelError> {
-        let mut j = DMatrix::zeros(N, N);
-        for c in 0..N {
-            let h = 1e-6 * self.scale[c];
-            let mut pp = *p;
-            pp[c] += h;
-            let rp = self.residual(&pp, speed)?;
-            pp[c] = p[c] - h;
-            let rm = self.residual(&pp, speed)?;
-            for r in 0..N {
-                // column in scaled unknowns
-                j[(r, c)] = (rp[r] - rm[r]) / (2.0 * h) * self.scale[c];
-            }
-        }
-        Ok(j)
-    }
-
-    /// Newton from `p` at `speed`: the solution and the iterations, or the failure details.
+    /// Newton from `p0` at `speed` ([`crate::analysis::newton`]): the solution and the
+    /// iterations, or why it stopped.
     fn solve(
         &mut self,
         p0: &[f64; N],
         speed: f64,
         opts: &TrimOptions,
-    ) -> Result<([f64; N], usize), Stuck> {
-        let mut p = *p0;
-        let mut r = self.residual(&p, speed).map_err(Stuck::Model)?;
-        let mut weights = [1.0; N];
-        for it in 0..opts.max_iterations {
-            if r.iter().all(|x| x.abs() < opts.tolerance) {
-                return Ok((p, it));
-            }
-            let j = match self.jacobian(&p, speed) {
-                Ok(j) => j,
-                Err(_) => break,
-            };
-            // Equilibrate the rows afresh at each iterate: the tyre rows only come alive
-            // once the tyres carry load.
-            for (row, w) in weights.iter_mut().enumerate() {
-                let m = j.row(row).amax();
-                *w = if m > 0.0 { 1.0 / m } else { 1.0 };
-            }
-            let merit = |r: &[f64; N]| -> f64 {
-                r.iter().zip(&weights).map(|(x, w)| (x * w).powi(2)).sum()
-            };
-            let Some(step) = j.lu().solve(&DVector::from_column_slice(&r)) else {
-                break;
-            };
-            let m0 = merit(&r);
-            let mut alpha = 1.0;
-            let mut accepted = false;
-            for _ in 0..12 {
-                let mut trial = p;
-                for k in 0..N {
-                    trial[k] -= alpha * step[k] * self.scale[k];
-                }
-                if let Ok(rt) = self.residual(&trial, speed) {
-                    if rt.iter().all(|x| x.is_finite()) && merit(&rt) < (1.0 - 1e-4 * alpha) * m0 {
-                        p = trial;
-                        r = rt;
-                        accepted = true;
-                        break;
-                    }
-                }
-                alpha *= 0.5;
-            }
-            if !accepted {
-                let worst = worst(&r, &weights);
-                return Err(Stuck::Equation(worst, r[worst], it + 1));
-            }
-        }
-        if r.iter().all(|x| x.abs() < opts.tolerance) {
-            return Ok((p, opts.max_iterations));
-        }
-        let worst = worst(&r, &weights);
-        Err(Stuck::Equation(worst, r[worst], opts.max_iterations))
+    ) -> Result<([f64; N], usize), Stuck<ModelError>> {
+        let newton = NewtonOptions {
+            tolerance: opts.tolerance,
+            max_iterations: opts.max_iterations,
+            ..NewtonOptions::default()
+        };
+        let scale = self.scale;
+        let (p, iterations) = solve(
+            |p| {
+                let p: &[f64; N] = p.try_into().expect("N unknowns");
+                self.residual(p, speed).map(|r| r.to_vec())
+            },
+            p0,
+            &scale,
+            &newton,
+        )?;
+        Ok((p.try_into().expect("N unknowns"), iterations))
     }
-}
-
-/// Why one Newton solve stopped.
-enum Stuck {
-    /// Equation index, its residual, iterations.
-    Equation(usize, f64, usize),
-    /// The model could not be evaluated at the starting point.
-    Model(ModelError),
-}
-
-fn worst(r: &[f64; N], w: &[f64; N]) -> usize {
-    let mut k = 0;
-    for i in 0..N {
-        if !(r[i] * w[i]).abs().le(&(r[k] * w[k]).abs()) {
-            k = i;
-        }
-    }
-    k
 }
 
 /// The straight-running trim of `model` at `speed` (m/s), with default options.
@@ -444,7 +374,11 @@ pub fn straight_trim_with(
             Err(Stuck::Model(e)) if reached.is_none() => return Err(TrimError::Model(e)),
             Err(stuck) => {
                 let (eq, residual, its) = match stuck {
-                    Stuck::Equation(eq, residual, its) => (eq, residual, its),
+                    Stuck::Equation {
+                        equation,
+                        residual,
+                        iterations,
+                    } => (equation, residual, iterations),
                     Stuck::Model(_) => (usize::MAX, f64::NAN, 0),
                 };
                 let fail = |solver: &mut Solver<'_>| {

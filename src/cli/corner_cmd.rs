@@ -362,19 +362,11 @@ fn table(vehicle: &str, families: &[Family]) {
             "Fy r (N)"
         );
         for t in &f.turns {
+            // the first 11 columns: the table's
+            let v = row(t);
             say!(
                 "{:>8.2} {:>9.2} {:>9.3} {:>9.3} {:>11.3} {:>10.3} {:>9.3} {:>9.1} {:>9.1} {:>9.1} {:>9.1}",
-                t.speed,
-                t.radius,
-                t.roll.to_degrees(),
-                t.steer.to_degrees(),
-                t.steer_torque,
-                t.drive_torque,
-                t.sideslip.to_degrees(),
-                t.front.fz,
-                t.rear.fz,
-                t.front.fy,
-                t.rear.fy
+                v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10]
             );
         }
         if let Some(e) = &f.stopped {
