@@ -1,26 +1,10 @@
 //! `wobble corner`, `wobble trim --radius`, `wobble modes|sweep --lean-deg` as a user runs them.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
-fn wobble(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_wobble"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .expect("the wobble binary runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("wobble-cli-corner-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+#[path = "support/cli.rs"]
+mod cli;
+use cli::{scratch, text, wobble};
 
 /// Header and rows (by column name) of a CSV.
 fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
@@ -40,7 +24,7 @@ fn column(header: &[String], rows: &[Vec<String>], name: &str) -> Vec<f64> {
 
 #[test]
 fn corner_at_50_m_gives_the_torque_curve_up_to_the_grip_limit() {
-    let dir = scratch("r50");
+    let dir = scratch("cli-corner", "r50");
     let csv = dir.join("r50.csv");
     let plots = dir.join("plots");
     let out = wobble(&[
@@ -201,7 +185,7 @@ fn trim_and_modes_about_a_steady_turn() {
 
 #[test]
 fn weave_is_less_damped_in_a_turn_and_the_comparison_is_plotted() {
-    let dir = scratch("lean");
+    let dir = scratch("cli-corner", "lean");
     let csv = dir.join("lean.csv");
     let plots = dir.join("plots");
     let out = wobble(&[

@@ -4,8 +4,7 @@
 //! independence, JSON keys, CSV shape and exit codes.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
 use nalgebra::Complex;
 use wobble::model::benchmark::CanonicalModel;
@@ -19,27 +18,12 @@ use eigenvalues::matched_error;
 mod bicycles;
 use bicycles::OTHER_BICYCLE;
 
+#[path = "support/cli.rs"]
+mod cli;
+use cli::{scratch, text, wobble};
+
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn wobble(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_wobble"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("the wobble binary runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("wobble-cli-sweep-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 /// One CSV row: (mode, λ).
@@ -117,7 +101,7 @@ fn reference_eigenvalues() -> BTreeMap<i64, Vec<Complex<f64>>> {
 
 #[test]
 fn whipple_benchmark_matches_table_2_and_the_characteristic_speeds() {
-    let dir = scratch("whipple");
+    let dir = scratch("cli-sweep", "whipple");
     let csv = dir.join("out.csv");
     let out = wobble(&[
         "sweep",
@@ -198,7 +182,7 @@ fn zeros(f: impl Fn(f64) -> f64, lo: f64, hi: f64, steps: usize) -> Vec<f64> {
 
 #[test]
 fn a_second_bicycle_agrees_with_the_closed_form_model() {
-    let dir = scratch("other");
+    let dir = scratch("cli-sweep", "other");
     let csv = dir.join("other.csv");
     let mut args = vec![
         "sweep",
@@ -405,7 +389,7 @@ fn bicycle_modes_give_the_four_benchmark_eigenvalues() {
 
 #[test]
 fn bad_speeds_exit_2_and_leave_no_csv() {
-    let dir = scratch("bad");
+    let dir = scratch("cli-sweep", "bad");
     let csv = dir.join("never.csv");
     for bad in ["7:21", "21:7:1", "7:21:0", "5,x", "0:10:1", "-3,4"] {
         let out = wobble(&[
@@ -424,7 +408,7 @@ fn bad_speeds_exit_2_and_leave_no_csv() {
 
 #[test]
 fn a_speed_without_trim_exits_1_and_keeps_the_old_csv() {
-    let dir = scratch("notrim");
+    let dir = scratch("cli-sweep", "notrim");
     let csv = dir.join("keep.csv");
     std::fs::write(&csv, "precious\n").unwrap();
     let out = wobble(&[

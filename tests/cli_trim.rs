@@ -1,26 +1,11 @@
 //! `wobble trim` as a user runs it: output keys, exit codes, messages.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
-fn wobble(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_wobble"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(args)
-        .output()
-        .expect("the wobble binary runs")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("wobble-cli-trim-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+#[path = "support/cli.rs"]
+mod cli;
+use cli::{scratch, text, wobble};
 
 /// The light motorcycle's file with tyre paths made absolute, so that a copy works anywhere.
 fn light_motorcycle_text() -> String {
@@ -38,7 +23,7 @@ fn json_at_15_m_s_has_the_keys_and_the_loads_carry_the_weight() {
         "15",
         "--json",
     ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(out.status.success(), "{}", text(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON output");
     let num = |k: &str| -> f64 {
         let x = v[k]
@@ -72,7 +57,7 @@ fn json_at_15_m_s_has_the_keys_and_the_loads_carry_the_weight() {
 #[test]
 fn table_output_names_the_quantities() {
     let out = wobble(&["trim", "vehicles/light-motorcycle.toml", "--speed", "10"]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(out.status.success(), "{}", text(&out.stderr));
     let text = String::from_utf8_lossy(&out.stdout);
     for word in [
         "total mass",
@@ -107,7 +92,7 @@ fn set_overrides_change_the_trim() {
     assert!(
         base.status.success() && drag.status.success(),
         "{}",
-        stderr(&drag)
+        text(&drag.stderr)
     );
     let t = |o: &Output| -> f64 {
         let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -118,18 +103,18 @@ fn set_overrides_change_the_trim() {
 
 #[test]
 fn bad_vehicle_file_exits_2_with_file_and_line() {
-    let dir = scratch("bad");
-    let text = light_motorcycle_text().replacen("mass = 26.00 ", "mass = -26.00 ", 1);
-    let line = text
+    let dir = scratch("cli-trim", "bad");
+    let file_text = light_motorcycle_text().replacen("mass = 26.00 ", "mass = -26.00 ", 1);
+    let line = file_text
         .lines()
         .position(|l| l.starts_with("mass = -26.00"))
         .expect("the engine mass line")
         + 1;
     let path = dir.join("bad.toml");
-    std::fs::write(&path, text).unwrap();
+    std::fs::write(&path, file_text).unwrap();
     let out = wobble(&["trim", path.to_str().unwrap(), "--speed", "15"]);
-    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
     assert!(err.contains(&format!("bad.toml:{line}")), "{err}");
     assert!(err.contains("mass"), "{err}");
     assert!(!err.contains("panicked"));
@@ -138,11 +123,11 @@ fn bad_vehicle_file_exits_2_with_file_and_line() {
 #[test]
 fn copy_of_the_good_file_trims() {
     // the scratch copy itself is fine: the bad-file test fails for the mass, not the copy
-    let dir = scratch("good");
+    let dir = scratch("cli-trim", "good");
     let path = dir.join("good.toml");
     std::fs::write(&path, light_motorcycle_text()).unwrap();
     let out = wobble(&["trim", path.to_str().unwrap(), "--speed", "15"]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(out.status.success(), "{}", text(&out.stderr));
 }
 
 #[test]
@@ -164,8 +149,13 @@ fn missing_file_benchmark_file_and_bad_speed_exit_2() {
         ],
     ] {
         let out = wobble(&args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
-        assert!(!stderr(&out).contains("panicked"), "{args:?}");
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            text(&out.stderr)
+        );
+        assert!(!text(&out.stderr).contains("panicked"), "{args:?}");
     }
 }
 
@@ -183,8 +173,8 @@ fn impossible_trim_exits_1_with_the_reason() {
         "--set",
         "aero.frontal_area=4",
     ]);
-    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
-    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
     assert!(err.contains("no straight-running equilibrium"), "{err}");
     assert!(err.contains("trimmed up to"), "{err}");
     assert!(out.stdout.is_empty());
