@@ -168,8 +168,16 @@ impl MotorcycleTurning<'_> {
         for k in 1..=NAMING_STEPS {
             let turn = part_of(self.turn, k as f64 / NAMING_STEPS as f64);
             let t = match &previous {
-                Some(p) => steady_turn_near(model, speed, turn, p)?,
-                None => steady_turn(model, speed, turn)?,
+                Some(p) => steady_turn_near(model, speed, turn, p),
+                None => steady_turn(model, speed, turn),
+            };
+            // a step that fails: say why for the turn asked for, if that fails too
+            let t = match t {
+                Ok(t) => t,
+                Err(step) => {
+                    let target = steady_turn(model, speed, self.turn).err();
+                    return Err(target.unwrap_or(step).into());
+                }
             };
             out.push(self.eigen.point(speed, &t.state, &turn_inputs(&t))?);
             previous = Some(t);
