@@ -104,6 +104,17 @@ fn every_rule_names_its_mode() {
             shape(&[(C::FrontSpin, c(1.0, 0.0)), (C::Pitch, c(0.1, 0.0))]),
             ModeName::TyreLag,
         ),
+        (
+            // the front wheel's spin follows a pitching frame: still a body mode
+            c(-7.0, 12.0),
+            shape(&[
+                (C::FrontSpin, c(1.0, 0.0)),
+                (C::Pitch, c(-1.0, 0.05)),
+                (C::FrontSprung, c(0.97, 0.2)),
+                (C::RearSprung, c(0.05, 0.01)),
+            ]),
+            ModeName::Bounce,
+        ),
         (c(1e-9, 0.0), weave_shape(), ModeName::Other),
     ];
     for (value, s, want) in cases {

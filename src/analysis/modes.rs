@@ -20,7 +20,8 @@
 //!   otherwise `weave` (roll, yaw and steer together).
 //! - Out-of-plane, real: `tyre-lag` when a tan α′ dominates; `castor` when steer ≥ 3·frame;
 //!   otherwise `capsize`.
-//! - In-plane: `tyre-lag` when a longitudinal lag κ′ or a wheel spin dominates the body motion;
+//! - In-plane: `tyre-lag` when a longitudinal lag κ′ exceeds the body motion or a wheel spin is
+//!   more than twice it (spin follows pitch and bounce kinematically);
 //!   `front-hop` / `rear-hop` when a wheel moves more than the frame above it (tyre deflection
 //!   rather than suspension travel); otherwise `bounce` when the frame above both axles moves in
 //!   phase (Re(w_f·w̄_r) ≥ 0), `pitch` when in anti-phase.
@@ -304,6 +305,9 @@ impl ModeShape {
 /// Smallest |λ| (1/s) of a mode that is named; below it the mode is `other` (neutral).
 pub const NEUTRAL: f64 = 1e-6;
 
+/// Wheel-spin-to-body amplitude ratio above which an in-plane mode is `tyre-lag`.
+pub const SPIN_DOMINANCE: f64 = 2.0;
+
 /// Steer-to-frame amplitude ratio above which a steer mode is `wobble` or `castor`.
 pub const STEER_DOMINANCE: f64 = 3.0;
 
@@ -354,7 +358,10 @@ pub fn classify(value: Complex64, shape: &ModeShape) -> (ModeName, f64) {
             C::RearWheel,
         ];
         let max_of = |cs: &[Coordinate]| cs.iter().map(|c| a(*c)).fold(0.0, f64::max);
-        if max_of(&slip) > max_of(&body) {
+        let body_motion = max_of(&body);
+        // a wheel's spin follows the frame's pitch and bounce kinematically, so it marks a
+        // tyre mode only when it clearly outweighs the body motion
+        if max_of(&slip[..2]) > body_motion || max_of(&slip[2..]) > SPIN_DOMINANCE * body_motion {
             return (ModeName::TyreLag, share(&slip));
         }
         let wheel = a(C::FrontWheel).max(a(C::RearWheel));
