@@ -3,52 +3,31 @@
 //! balanced eigendecomposition ([`wobble::analysis::eigen::eigen`]) and of one bare, unbalanced
 //! faer decomposition of the same matrix.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::path::Path;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
 use wobble::analysis::eigen::{eigen, eigen_unbalanced};
 use wobble::analysis::linearize::{linearize_straight, Jacobians, Linearization};
 use wobble::analysis::trim::straight_trim;
-use wobble::model::MotorcycleModel;
-use wobble::vehicle::{load, VehicleSpec};
 
 #[path = "support/timing.rs"]
 mod timing;
 use timing::time;
 
-/// The system allocator, counting allocations.
-struct Counting;
+#[path = "support/light_motorcycle.rs"]
+mod light_motorcycle;
+use light_motorcycle::light_motorcycle;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+#[path = "support/counting_alloc.rs"]
+mod counting_alloc;
+use counting_alloc::allocations;
 
 fn main() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("vehicles/light-motorcycle.toml");
-    let spec = match load(&path, &[]).expect("the light motorcycle loads") {
-        VehicleSpec::Motorcycle(m) => m,
-        VehicleSpec::Benchmark(_) => panic!("expected a motorcycle"),
-    };
-    let model = MotorcycleModel::new(&spec).expect("model builds");
+    let model = light_motorcycle(&[]);
     let trim = straight_trim(&model, 15.0).expect("trim at 15 m/s");
     let mut lin = || -> Linearization {
         linearize_straight(&model, &trim, Jacobians::StatesAndInputs).expect("linearize")
     };
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = allocations();
     let l = lin();
-    let allocs = ALLOCATIONS.load(Ordering::Relaxed) - before;
+    let allocs = allocations() - before;
     let a = l.a.clone();
     let (t_lin, t_lin_min) = time(200, &mut lin);
     let (t_bal, t_bal_min) = time(2000, || eigen(&a).expect("eigen"));

@@ -3,33 +3,19 @@
 //! relaxation, suspension curves, aero), at states scattered around the 15 m/s straight trim,
 //! and of the full-state f for comparison; then the time of one straight trim.
 
-use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
-use std::path::Path;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use wobble::analysis::trim::straight_trim;
-use wobble::model::{full, reduced, Inputs, ModelWorkspace, MotorcycleModel};
-use wobble::vehicle::{load, VehicleSpec};
+use wobble::model::{full, reduced, Inputs, ModelWorkspace};
 
-/// The system allocator, counting allocations (to show that f_reduced makes none).
-struct Counting;
+#[path = "support/light_motorcycle.rs"]
+mod light_motorcycle;
+use light_motorcycle::light_motorcycle;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+#[path = "support/counting_alloc.rs"]
+mod counting_alloc;
+use counting_alloc::allocations;
 
 /// Deterministic pseudo-random numbers in [−1, 1) (xorshift).
 fn noise(state: &mut u64) -> f64 {
@@ -40,12 +26,7 @@ fn noise(state: &mut u64) -> f64 {
 }
 
 fn main() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("vehicles/light-motorcycle.toml");
-    let spec = match load(&path, &["aero.drag_coefficient=0.6".to_string()]) {
-        Ok(VehicleSpec::Motorcycle(m)) => m,
-        other => panic!("light motorcycle: {other:?}"),
-    };
-    let model = MotorcycleModel::new(&spec).expect("model builds");
+    let model = light_motorcycle(&["aero.drag_coefficient=0.6"]);
     let trim = straight_trim(&model, 15.0).expect("trim at 15 m/s");
     let u = Inputs {
         drive_torque: trim.drive_torque,
@@ -70,7 +51,7 @@ fn main() {
     let mut xdot = vec![0.0; reduced::N];
     println!(
         "rhs bench: {} (nq = {}, nv = {}, reduced state {})",
-        spec.name,
+        model.spec.name,
         model.tree.model.nq(),
         model.tree.model.nv(),
         reduced::N
@@ -82,7 +63,7 @@ fn main() {
             .expect("f_reduced");
     }
     let calls = 200_000;
-    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let before = allocations();
     let start = Instant::now();
     let mut failed = 0;
     for k in 0..calls {
@@ -96,7 +77,7 @@ fn main() {
         black_box(&xdot);
     }
     let s = start.elapsed().as_secs_f64();
-    let allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
+    let allocations = allocations() - before;
     println!(
         "f_reduced      {:>9.3} µs/call  {:>10.0} evaluations/s  ({failed} failed, {allocations} \
          allocations in {calls} calls)",

@@ -4,7 +4,6 @@
 //! beside it, and the wall time of a 1000-speed sweep on 1 thread and on all cores.
 
 use std::hint::black_box;
-use std::path::Path;
 use std::time::Instant;
 
 use nalgebra::DMatrix;
@@ -13,20 +12,17 @@ use wobble::analysis::linearize::{linearize_straight, Jacobians};
 use wobble::analysis::running::MotorcycleStraight;
 use wobble::analysis::sweep::{sweep, SpeedModel};
 use wobble::analysis::trim::{straight_trim, straight_trim_near, TrimOptions};
-use wobble::model::MotorcycleModel;
-use wobble::vehicle::{load, VehicleSpec};
 
 #[path = "support/timing.rs"]
 mod timing;
 use timing::time;
 
+#[path = "support/light_motorcycle.rs"]
+mod light_motorcycle;
+use light_motorcycle::light_motorcycle;
+
 fn main() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("vehicles/light-motorcycle.toml");
-    let spec = match load(&path, &[]).expect("the light motorcycle loads") {
-        VehicleSpec::Motorcycle(m) => m,
-        VehicleSpec::Benchmark(_) => panic!("expected a motorcycle"),
-    };
-    let model = MotorcycleModel::new(&spec).expect("model builds");
+    let model = light_motorcycle(&[]);
     let analysis = MotorcycleStraight::new(&model);
     let (v0, dv) = (15.0, 0.05);
     let near = straight_trim(&model, v0).expect("trim at 15 m/s");
