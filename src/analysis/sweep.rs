@@ -149,7 +149,8 @@ pub trait SpeedModel: Sync {
     /// Points at `speed` leading from an operating point whose modes are named well by their
     /// shapes (straight running) to this model's operating point, the last one being it, with
     /// that point's equilibrium. When given, the modes at each speed inherit their names along
-    /// this path (see the module docs); `None` (the default): names come from the shapes.
+    /// this path (see the module docs); `None` (the default): names come from the shapes. A
+    /// model gives a path at every speed or at none.
     fn naming_path(&self, _speed: f64) -> Option<Result<NamingPath<Self::Warm>, Self::Error>> {
         None
     }
@@ -201,24 +202,31 @@ pub fn sweep<M: SpeedModel>(
     let mut sorted = speeds.to_vec();
     sorted.sort_by(f64::total_cmp);
     sorted.dedup();
-    let named_by_path = sorted
-        .first()
-        .is_some_and(|&v| model.naming_path(v).is_some());
-    let results: Vec<(SpeedPoint, M::Warm)> = if named_by_path {
+    // a model that names by path does so at every speed: the first speed's path, computed
+    // once, says which kind this is and is the first point
+    let first_path = sorted.first().and_then(|&v| model.naming_path(v));
+    let named_by_path = first_path.is_some();
+    let results: Vec<(SpeedPoint, M::Warm)> = if let Some(first) = first_path {
         // every speed on its own: the path from straight running, names inherited along it
-        sorted
+        let inherit = |speed: f64, path: Result<NamingPath<M::Warm>, M::Error>| {
+            let (mut path, warm) = path.map_err(|source| SweepError { speed, source })?;
+            track_inheriting(&mut path);
+            progress();
+            let point = path.pop().expect("a path ends at its operating point");
+            Ok((point, warm))
+        };
+        let mut out = vec![inherit(sorted[0], first)?];
+        let rest: Vec<(SpeedPoint, M::Warm)> = sorted[1..]
             .par_iter()
             .map(|&speed| {
-                let Some(path) = model.naming_path(speed) else {
-                    unreachable!("the model gave a naming path at the first speed");
-                };
-                let (mut path, warm) = path.map_err(|source| SweepError { speed, source })?;
-                track_inheriting(&mut path);
-                progress();
-                let point = path.pop().expect("a path ends at its operating point");
-                Ok((point, warm))
+                let path = model
+                    .naming_path(speed)
+                    .expect("a model gives a naming path at every speed or at none");
+                inherit(speed, path)
             })
-            .collect::<Result<_, _>>()?
+            .collect::<Result<_, _>>()?;
+        out.extend(rest);
+        out
     } else {
         let chunks: Vec<Vec<(SpeedPoint, M::Warm)>> = sorted
             .par_chunks(CHUNK)
