@@ -272,8 +272,13 @@ impl ModeShape {
 
     /// The coordinates whose magnitude is at least `fraction` of the largest, largest first,
     /// each relative to `reference` (magnitude ratio, phase in degrees); relative to the
-    /// largest coordinate when the reference moves less than a fifth of it.
-    pub fn dominant(&self, reference: Coordinate, fraction: f64) -> Vec<(Coordinate, f64, f64)> {
+    /// largest coordinate when the reference moves less than a fifth of it. Returns the
+    /// reference used with the list (no list for a zero shape).
+    pub fn dominant(
+        &self,
+        reference: Coordinate,
+        fraction: f64,
+    ) -> (Coordinate, Vec<(Coordinate, f64, f64)>) {
         let largest = Coordinate::ALL
             .iter()
             .copied()
@@ -281,7 +286,7 @@ impl ModeShape {
             .unwrap_or(Coordinate::Roll);
         let max = self.magnitude(largest);
         if max == 0.0 {
-            return Vec::new();
+            return (reference, Vec::new());
         }
         let reference = if self.magnitude(reference) >= 0.2 * max {
             reference
@@ -298,7 +303,7 @@ impl ModeShape {
             })
             .collect();
         out.sort_by(|a, b| b.1.total_cmp(&a.1));
-        out
+        (reference, out)
     }
 }
 

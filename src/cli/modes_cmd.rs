@@ -109,13 +109,15 @@ fn analyse<M: SpeedModel>(model: &M, speed: f64) -> Result<(SpeedPoint, M::Warm)
     Ok((point, warm))
 }
 
-/// Dominant shape coordinates of `root`: (name, magnitude, phase in degrees).
-pub fn shape_terms(root: &Root) -> Vec<(&'static str, f64, f64)> {
-    root.shape
-        .dominant(root.name.reference(), 0.1)
+/// Dominant shape coordinates of `root` relative to its reference coordinate (returned first):
+/// (name, magnitude, phase in degrees).
+fn shape_terms(root: &Root) -> (&'static str, Vec<(&'static str, f64, f64)>) {
+    let (reference, terms) = root.shape.dominant(root.name.reference(), 0.1);
+    let terms = terms
         .into_iter()
         .map(|(c, m, p)| (c.as_str(), m, p))
-        .collect()
+        .collect();
+    (reference.as_str(), terms)
 }
 
 fn stability(root: &Root) -> &'static str {
@@ -150,7 +152,7 @@ fn table(loaded: &Loaded, point: &SpeedPoint, operating: &str) {
     );
     say!("");
     say!(
-        "{:<12} {:>11} {:>11} {:>9} {:>8}  {:<9} shape (magnitude, phase relative to the first)",
+        "{:<12} {:>11} {:>11} {:>9} {:>8}  {:<9} shape: magnitude∠phase relative to the coordinate in [ ]",
         "mode",
         "real (1/s)",
         "imag (1/s)",
@@ -159,13 +161,14 @@ fn table(loaded: &Loaded, point: &SpeedPoint, operating: &str) {
         "stability"
     );
     for r in &point.roots {
-        let shape: Vec<String> = shape_terms(r)
+        let (reference, terms) = shape_terms(r);
+        let shape: Vec<String> = terms
             .iter()
             .take(4)
             .map(|(c, m, p)| format!("{c} {m:.2}∠{p:.0}°"))
             .collect();
         say!(
-            "{:<12} {:>11.4} {:>11.4} {:>9.4} {:>8.4}  {:<9} {}",
+            "{:<12} {:>11.4} {:>11.4} {:>9.4} {:>8.4}  {:<9} [{reference}] {}",
             r.name.as_str(),
             r.value.re,
             r.value.im,
@@ -180,7 +183,8 @@ fn table(loaded: &Loaded, point: &SpeedPoint, operating: &str) {
 fn json(loaded: &Loaded, point: &SpeedPoint, operating: &str) -> serde_json::Value {
     let mut eigenvalues = Vec::new();
     for r in &point.roots {
-        let shape: Vec<serde_json::Value> = shape_terms(r)
+        let (reference, terms) = shape_terms(r);
+        let shape: Vec<serde_json::Value> = terms
             .iter()
             .map(|(c, m, p)| serde_json::json!({"coordinate": c, "magnitude": m, "phase_deg": p}))
             .collect();
@@ -197,6 +201,7 @@ fn json(loaded: &Loaded, point: &SpeedPoint, operating: &str) -> serde_json::Val
                 "frequency_hz": r.frequency_hz,
                 "damping_ratio": r.damping_ratio,
                 "stable": !r.is_unstable(),
+                "shape_reference": reference,
                 "shape": shape,
             }));
         }

@@ -64,18 +64,13 @@ pub fn shapes(point: &SpeedPoint) -> Vec<ModeShape> {
 }
 
 fn shape(speed: f64, r: &Root) -> ModeShape {
-    let terms = r.shape.dominant(r.name.reference(), SHAPE_FRACTION);
-    // the reference actually used is the one with magnitude 1 and phase 0
-    let reference = terms
-        .iter()
-        .find(|(_, m, p)| (*m - 1.0).abs() < 1e-12 && p.abs() < 1e-9)
-        .map_or(r.name.reference().as_str(), |(c, _, _)| c.as_str());
+    let (reference, terms) = r.shape.dominant(r.name.reference(), SHAPE_FRACTION);
     ModeShape {
         name: r.name.as_str().to_string(),
         speed,
         real: r.value.re,
         imag: r.value.im,
-        reference: reference.to_string(),
+        reference: reference.as_str().to_string(),
         amplitude_units: "angles in rad, lengths per wheelbase, slips as they are".to_string(),
         components: terms
             .iter()
