@@ -158,6 +158,15 @@ pub struct SteadyTurn {
 }
 
 impl SteadyTurn {
+    /// The inputs that hold it: steer and drive torque.
+    pub fn inputs(&self) -> Inputs {
+        Inputs {
+            steer_torque: self.steer_torque,
+            drive_torque: self.drive_torque,
+            ..Inputs::default()
+        }
+    }
+
     /// Lateral acceleration V² / R = V·r (m/s²).
     pub fn lateral_acceleration(&self) -> f64 {
         self.speed * self.yaw_rate

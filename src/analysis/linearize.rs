@@ -234,11 +234,7 @@ pub fn linearize_straight(
     trim: &crate::analysis::trim::StraightTrim,
     jacobians: Jacobians,
 ) -> Result<Linearization, LinearizeError<crate::model::ModelError>> {
-    let inputs = crate::model::Inputs {
-        drive_torque: trim.drive_torque,
-        ..Default::default()
-    };
-    linearize_reduced(model, &trim.state, &inputs, jacobians)
+    linearize_reduced(model, &trim.state, &trim.inputs(), jacobians)
 }
 
 /// The motorcycle's reduced right-hand side linearized about the reduced state `state` and

@@ -146,24 +146,12 @@ fn part_of(turn: Turn, s: f64) -> Turn {
     }
 }
 
-fn turn_inputs(t: &SteadyTurn) -> Inputs {
-    Inputs {
-        steer_torque: t.steer_torque,
-        drive_torque: t.drive_torque,
-        ..Inputs::default()
-    }
-}
-
 impl MotorcycleTurning<'_> {
     /// Straight running, then the turn in [`NAMING_STEPS`] steps, at `speed`; and the turn.
     fn path(&self, speed: f64) -> Result<NamingPath<SteadyTurn>, RunningError> {
         let model = self.eigen.model;
         let trim = straight_trim(model, speed)?;
-        let straight = Inputs {
-            drive_torque: trim.drive_torque,
-            ..Inputs::default()
-        };
-        let mut out = vec![self.eigen.point(speed, &trim.state, &straight)?];
+        let mut out = vec![self.eigen.point(speed, &trim.state, &trim.inputs())?];
         let mut previous: Option<SteadyTurn> = None;
         for k in 1..=NAMING_STEPS {
             let turn = part_of(self.turn, k as f64 / NAMING_STEPS as f64);
@@ -179,7 +167,7 @@ impl MotorcycleTurning<'_> {
                     return Err(target.unwrap_or(step).into());
                 }
             };
-            out.push(self.eigen.point(speed, &t.state, &turn_inputs(&t))?);
+            out.push(self.eigen.point(speed, &t.state, &t.inputs())?);
             previous = Some(t);
         }
         let turn = previous.expect("NAMING_STEPS > 0");
@@ -205,10 +193,7 @@ impl SpeedModel for MotorcycleTurning<'_> {
             Some(near) => steady_turn_near(model, speed, self.turn, near)?,
             None => steady_turn(model, speed, self.turn)?,
         };
-        Ok((
-            self.eigen.point(speed, &turn.state, &turn_inputs(&turn))?,
-            turn,
-        ))
+        Ok((self.eigen.point(speed, &turn.state, &turn.inputs())?, turn))
     }
 }
 
@@ -288,11 +273,7 @@ impl SpeedModel for MotorcycleStraight<'_> {
             Some(near) => straight_trim_near(model, speed, near, &TrimOptions::default())?,
             None => straight_trim(model, speed)?,
         };
-        let inputs = Inputs {
-            drive_torque: trim.drive_torque,
-            ..Inputs::default()
-        };
-        Ok((self.0.point(speed, &trim.state, &inputs)?, trim))
+        Ok((self.0.point(speed, &trim.state, &trim.inputs())?, trim))
     }
 }
 

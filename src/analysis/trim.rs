@@ -180,6 +180,16 @@ pub struct StraightTrim {
     pub steps: usize,
 }
 
+impl StraightTrim {
+    /// The inputs that hold it: the drive torque, nothing else.
+    pub fn inputs(&self) -> Inputs {
+        Inputs {
+            drive_torque: self.drive_torque,
+            ..Inputs::default()
+        }
+    }
+}
+
 const N: usize = 9;
 
 struct Solver<'a> {
