@@ -15,8 +15,8 @@ use wobble::plot::{cornering_figures, render, CorneringCurve, CorneringPoint};
 
 use super::files::write_replacing;
 use super::output::say;
-use super::speeds::{parse_list, parse_speeds};
-use super::turn_args::{describe, parse_turn};
+use super::speeds::parse_speeds;
+use super::turn_args::{describe, TurnArgs};
 use super::vehicle_analysis::{load_vehicle, Vehicle};
 use super::Failure;
 
@@ -43,17 +43,6 @@ counter-steering. Sideslip > 0: the rear-frame origin moves to the left of the h
 pub struct CornerArgs {
     /// Vehicle description file (.toml, motorcycle form).
     vehicle: PathBuf,
-    /// Path radius or radii (m): `50` or `30,50,100`; > 0 left turn, < 0 right turn.
-    #[arg(
-        long,
-        conflicts_with = "lean_deg",
-        required_unless_present = "lean_deg"
-    )]
-    radius: Option<String>,
-    /// Lean angle(s) instead of radii (deg; > 0 leans into a left turn, < 0 into a right
-    /// turn): `30` or `15,30,45`.
-    #[arg(long, allow_hyphen_values = true)]
-    lean_deg: Option<String>,
     /// Speeds (m/s): `START:STOP:STEP` (STOP included) or a list `6,12,18`.
     #[arg(long)]
     speeds: String,
@@ -70,6 +59,9 @@ pub struct CornerArgs {
     /// Override a number of the vehicle file: `path.to.key=value` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     set: Vec<String>,
+    /// The turns: `--radius 30,50,100` or `--lean-deg 15,30`.
+    #[command(flatten)]
+    turn: TurnArgs,
 }
 
 /// The CSV columns.
@@ -173,20 +165,17 @@ fn run_family(model: &MotorcycleModel, turn: Turn, speeds: &[f64]) -> Family {
 pub fn run(args: CornerArgs) -> Result<(), Failure> {
     let speeds = parse_speeds(&args.speeds)
         .map_err(|e| Failure::input(anyhow!("--speeds {}: {e}", args.speeds)))?;
-    let (flag, text, is_radius) = match (&args.radius, &args.lean_deg) {
-        (Some(t), _) => ("--radius", t, true),
-        (None, Some(t)) => ("--lean-deg", t, false),
-        (None, None) => unreachable!("clap requires one of them"),
-    };
-    let turns: Vec<Turn> = parse_list(text)
-        .and_then(|v| {
-            v.into_iter()
-                .map(|x| {
-                    parse_turn(is_radius, x)?.ok_or_else(|| "a lean of 0 deg is no turn".into())
-                })
-                .collect::<Result<_, String>>()
-        })
-        .map_err(|e| Failure::input(anyhow!("{flag} {text}: {e}")))?;
+    let turns: Vec<Turn> = args
+        .turn
+        .turns(false)?
+        .into_iter()
+        .collect::<Option<_>>()
+        .ok_or_else(|| {
+            Failure::input(anyhow!(
+                "a steady turn needs --radius R or --lean-deg D (not 0: straight running is \
+                 `wobble trim` / `wobble sweep`)"
+            ))
+        })?;
     let loaded = load_vehicle(&args.vehicle, &args.set)?;
     let Vehicle::Motorcycle(model) = &loaded.vehicle else {
         return Err(Failure::input(anyhow!(

@@ -7,15 +7,16 @@ use wobble::analysis::cornering::Turn;
 use super::speeds::parse_list;
 use super::Failure;
 
-/// The turn of `wobble trim`, `modes` and `sweep` (straight running when neither is given).
+/// The turn of `wobble trim`, `modes`, `sweep` and `corner` (straight running when neither is
+/// given, which `corner` refuses).
 #[derive(Debug, Args)]
 pub struct TurnArgs {
-    /// Analyse a steady turn of this path radius (m) instead of straight running; > 0 turns
-    /// left, < 0 right (a comma list with `sweep`: one sweep per radius).
+    /// A steady turn of this path radius (m) instead of straight running; > 0 turns left,
+    /// < 0 right (a comma list with `sweep` and `corner`: one sweep or curve per radius).
     #[arg(long, conflicts_with = "lean_deg", allow_hyphen_values = true)]
     radius: Option<String>,
-    /// Analyse a steady turn at this lean (roll) angle (deg; > 0 leans into a left turn, < 0
-    /// into a right turn, 0 is straight running; a comma list with `sweep`).
+    /// A steady turn at this lean (roll) angle (deg; > 0 leans into a left turn, < 0 into a
+    /// right turn, 0 is straight running; a comma list with `sweep` and `corner`).
     #[arg(long, allow_hyphen_values = true)]
     lean_deg: Option<String>,
 }
@@ -44,7 +45,7 @@ impl TurnArgs {
 
 /// A radius (m) or lean (deg) as a turn: a positive lean is a left turn (roll < 0); lean 0 is
 /// straight running.
-pub fn parse_turn(is_radius: bool, value: f64) -> Result<Option<Turn>, String> {
+fn parse_turn(is_radius: bool, value: f64) -> Result<Option<Turn>, String> {
     if is_radius {
         if value == 0.0 {
             Err("a radius of 0 m (+ left, − right)".into())
