@@ -433,10 +433,9 @@ fn branch_names(points: &[SpeedPoint], count: usize) -> Vec<ModeName> {
     tally
         .iter()
         .map(|t| {
-            let best = (0..t.len())
+            (0..t.len())
                 .max_by_key(|&i| (t[i], usize::MAX - i))
-                .unwrap_or(10);
-            ModeName::ALL[best]
+                .map_or(ModeName::Other, |best| ModeName::ALL[best])
         })
         .collect()
 }
