@@ -97,14 +97,63 @@ fn bad_input_is_exit_2_and_nothing_written() {
     let dir = scratch("cli_simulate", "bad");
     let out = dir.join("never.csv");
     let never = out.display().to_string();
-    let cases: [&[&str]; 5] = [
+    let cases: [&[&str]; 9] = [
+        &[
+            "simulate",
+            LIGHT,
+            "--maneuver",
+            "circle",
+            "--speed",
+            "12",
+            "--out",
+            &never,
+        ],
+        &[
+            "simulate",
+            LIGHT,
+            "--maneuver",
+            "circle",
+            "--radius",
+            "30",
+            "--speed",
+            "12",
+            "--no-rider",
+            "--out",
+            &never,
+        ],
+        &[
+            "simulate",
+            LIGHT,
+            "--maneuver",
+            "lane-change",
+            "--offset",
+            "3.5",
+            "--speed",
+            "12",
+            "--out",
+            &never,
+        ],
         &[
             "simulate",
             LIGHT,
             "--maneuver",
             "straight",
             "--speed",
-            "20",
+            "12",
+            "--set",
+            "rider.preview_time=-1",
+            "--out",
+            &never,
+        ],
+        &[
+            "simulate",
+            LIGHT,
+            "--maneuver",
+            "straight",
+            "--speed",
+            "12",
+            "--set",
+            "rider.preview=1",
             "--out",
             &never,
         ],
@@ -168,10 +217,82 @@ fn bad_input_is_exit_2_and_nothing_written() {
         assert!(!text(&run.stderr).contains("panicked"));
         assert!(!out.exists(), "{args:?} wrote a file");
     }
-    let run = wobble(cases[0]);
+    for (case, says) in [
+        (0, "--radius"),
+        (1, "--no-rider"),
+        (2, "--length"),
+        (3, "rider.preview_time"),
+        (4, "preview"),
+    ] {
+        let run = wobble(cases[case]);
+        assert!(
+            text(&run.stderr).contains(says),
+            "{:?}: {}",
+            cases[case],
+            text(&run.stderr)
+        );
+    }
+}
+
+#[test]
+fn the_rider_on_fig_11s_circle_holds_the_torque_wobble_corner_gives() {
+    let run = wobble(&[
+        "simulate",
+        LIGHT,
+        "--maneuver",
+        "circle",
+        "--radius",
+        "30",
+        "--speed",
+        "12",
+        "--duration",
+        "20",
+        "--rate",
+        "100",
+        "--json",
+    ]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
+    let sim: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    assert!(sim["stopped"].is_null());
+    let corner = wobble(&[
+        "corner", LIGHT, "--speeds", "12", "--radius", "30", "--json",
+    ]);
+    assert_eq!(corner.status.code(), Some(0), "{}", text(&corner.stderr));
+    let direct: serde_json::Value = serde_json::from_slice(&corner.stdout).unwrap();
+    let want = direct["families"][0]["turns"][0]["steer_torque"]
+        .as_f64()
+        .unwrap();
+    let got = sim["steady"]["steer_torque"].as_f64().unwrap();
     assert!(
-        text(&run.stderr).contains("--no-rider"),
-        "{}",
-        text(&run.stderr)
+        (got - want).abs() < (0.05 * want.abs()).max(0.3),
+        "simulated {got} N m, corner {want} N m"
     );
+    assert!(sim["steady"]["path_error_max"].as_f64().unwrap() < 0.5);
+    assert!(sim["steady"]["speed_error_max"].as_f64().unwrap() < 0.3);
+    assert!(sim["design"][0]["gains"]["roll"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn a_rider_gain_set_on_the_command_line_is_used_not_designed() {
+    let run = wobble(&[
+        "simulate",
+        LIGHT,
+        "--maneuver",
+        "straight",
+        "--speed",
+        "15",
+        "--duration",
+        "1",
+        "--set",
+        "rider.roll_gain=50",
+        "--set",
+        "rider.preview_time=1.25",
+        "--json",
+    ]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    let gains = &json["design"][0]["gains"];
+    assert_eq!(gains["roll"], 50.0);
+    assert_eq!(gains["preview_time"], 1.25);
+    assert!(json["rider"].as_bool().unwrap());
 }

@@ -44,7 +44,7 @@ impl<F: FnMut(f64) -> f64> Ode for Linear<F> {
     }
 }
 
-fn pulse(torque: f64) -> impl FnMut(f64) -> f64 + Clone {
+fn pulse(torque: f64) -> impl Fn(f64) -> f64 + Clone {
     move |t: f64| {
         if (0.05..0.15).contains(&t) {
             torque
@@ -66,7 +66,7 @@ fn responses(model: &MotorcycleModel, speed: f64, torque: f64) -> (Vec<[f64; 2]>
         drive_torque: trim.drive_torque,
         steer_torque: pulse(torque),
     };
-    let mut sim = Riding::new(model, rider);
+    let mut sim = Riding::new(model, &rider);
     let mut nonlinear = Vec::new();
     integrate(&mut sim, 0.0, &x0, 3.0, 0.01, Method::default(), |_, x| {
         nonlinear.push([x[roll_full], x[steer_full] - x0[steer_full]]);
@@ -113,13 +113,11 @@ fn the_trim_is_held_by_its_inputs() {
     let trim = straight_trim(&model, 20.0).unwrap();
     let layout = model.layout();
     let x0 = model.full_from_reduced(&trim.state);
-    let mut sim = Riding::new(
-        &model,
-        OpenLoop {
-            drive_torque: trim.drive_torque,
-            steer_torque: |_| 0.0,
-        },
-    );
+    let rider = OpenLoop {
+        drive_torque: trim.drive_torque,
+        steer_torque: |_| 0.0,
+    };
+    let mut sim = Riding::new(&model, &rider);
     let mut last = x0.clone();
     integrate(&mut sim, 0.0, &x0, 2.0, 0.1, Method::default(), |_, x| {
         last = x.to_vec();

@@ -7,6 +7,10 @@ use clap::{Args, ValueEnum};
 use wobble::sim::history::TimeHistory;
 use wobble::sim::integrate::Method;
 use wobble::sim::maneuver::{free_response, Pulse, Record, SimError, PULSE_START};
+use wobble::sim::path::Path;
+use wobble::sim::ride::{ride, Ride};
+use wobble::sim::rider::SpeedTarget;
+use wobble::sim::rider_design::DesignPoint;
 
 use super::files::{check_directory, Output};
 use super::output::say;
@@ -16,34 +20,59 @@ use super::Failure;
 /// The manoeuvres.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Maneuver {
-    /// Straight running from its trim.
+    /// Straight running from its trim (with `--no-rider`: the free response).
     Straight,
+    /// A straight lead-in, then a circle of `--radius` (seed 003 Fig 11).
+    Circle,
+    /// A lane change of `--offset` over `--length` (1 − cos shape).
+    LaneChange,
 }
 
 /// Arguments of `wobble simulate`.
 ///
 /// Integrates the full nonlinear model (ground position, yaw and wheel angles included) with
-/// Dormand–Prince 5(4) and error control, output at step points on the sample grid. Today one
-/// manoeuvre: `straight` with `--no-rider` — the free response from straight running with the
-/// drive torque held at its trim value and nobody steering, after an optional steer-torque
-/// `--pulse` (from 0.1 s): what `wobble identify` turns into modes. The PID + preview rider
-/// (circles, lane changes, accelerating on a circle) is not in yet. CSV columns (SI, angles in
-/// deg where the name says so): time, x, y, yaw_deg, speed, roll_deg, steer_deg, roll_rate,
-/// steer_rate, yaw_rate, steer_torque, steer_torque_filtered (zero-phase low-pass at
-/// `--cutoff`), drive_torque, path_error.
+/// Dormand–Prince 5(4) and error control, output at step points on the sample grid. The PID +
+/// preview rider (docs/rider.md; settings in the vehicle file's `[rider]` table or
+/// `--set rider.KEY=VALUE`) rides `straight`, `circle` or `lane-change` at `--speed`; its
+/// gains are designed from the linear model at the run's speed and checked in its turns, and
+/// a check that fails is said. `straight --no-rider` is the free response with the drive
+/// torque held and nobody steering, after an optional `--pulse`: what `wobble identify` turns
+/// into modes. CSV columns (SI, angles in deg where the name says so): time, x, y, yaw_deg,
+/// speed, roll_deg, steer_deg, roll_rate, steer_rate, yaw_rate, steer_torque,
+/// steer_torque_filtered (zero-phase low-pass at `--cutoff`), drive_torque, brake_torque,
+/// path_error, target_speed, target_roll_deg.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     /// The vehicle (a motorcycle file); `--json` prints `{vehicle, maneuver, rider, speed,
     /// pulse, rate, duration, samples, stopped, peak: {roll_deg, steer_deg, steer_torque},
-    /// final: {time, speed, roll_deg, steer_deg, y}}`.
+    /// final: {time, speed, roll_deg, steer_deg, y}}` and with the rider `steady: {from,
+    /// steer_torque, steer_torque_filtered, roll_deg, steer_deg, path_error_rms,
+    /// speed_error}`, `entry: {steer_torque_min, steer_torque_max}`, `torque_limited` (s)
+    /// and `design: [{speed, gains, abscissa, turns_real, …}]`.
     #[command(flatten)]
     pub vehicle: VehicleArgs,
     /// The manoeuvre.
     #[arg(long, value_enum)]
     pub maneuver: Maneuver,
-    /// Speed of the straight running it starts from (m/s).
+    /// Speed (m/s): of the straight running it starts from, and the rider's target.
     #[arg(long)]
     pub speed: f64,
+    /// Path radius of `circle` (m; > 0 turns left, < 0 right).
+    #[arg(long, allow_negative_numbers = true)]
+    pub radius: Option<f64>,
+    /// Straight lead-in before the circle (m; default 4 s at the speed; 0 starts in the
+    /// steady turn).
+    #[arg(long)]
+    pub lead_in: Option<f64>,
+    /// Lateral offset of `lane-change` (m; > 0 to the left).
+    #[arg(long, allow_negative_numbers = true)]
+    pub offset: Option<f64>,
+    /// Length of the lane change along the road (m).
+    #[arg(long)]
+    pub length: Option<f64>,
+    /// Where the lane change starts (m; default 4 s at the speed).
+    #[arg(long)]
+    pub lane_start: Option<f64>,
     /// A steer-torque pulse `TORQUE,DURATION` (N m, s; + turns the front left) from 0.1 s.
     #[arg(
         long,
@@ -52,7 +81,8 @@ pub struct SimulateArgs {
         allow_negative_numbers = true
     )]
     pub pulse: Vec<f64>,
-    /// Nobody steering: the drive torque held at its trim value (the free response).
+    /// Nobody steering: the drive torque held at its trim value (the free response; only
+    /// with `straight`).
     #[arg(long)]
     pub no_rider: bool,
     /// Duration (s).
@@ -64,6 +94,9 @@ pub struct SimulateArgs {
     /// Cut-off of the filtered steer torque (Hz).
     #[arg(long, default_value_t = 10.0)]
     pub cutoff: f64,
+    /// The steady summary is over the last this fraction of the run.
+    #[arg(long, default_value_t = 0.25)]
+    pub steady_part: f64,
     /// Write the time history as CSV here (`-`: standard output).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
@@ -80,20 +113,100 @@ fn simulate_failure(e: SimError) -> Failure {
     }
 }
 
+/// Time at the speed the default lead-in lasts (s).
+const LEAD_TIME: f64 = 4.0;
+
+/// What was simulated, for the report.
+struct Run {
+    history: TimeHistory,
+    pulse: Option<Pulse>,
+    ridden: Option<(Vec<DesignPoint>, f64)>,
+}
+
+/// The path of the manoeuvre, its settings checked.
+fn path_of(args: &SimulateArgs) -> Result<Path, Failure> {
+    let lead = |given: Option<f64>, what: &str| -> Result<f64, Failure> {
+        let v = given.unwrap_or(LEAD_TIME * args.speed);
+        if v.is_finite() && v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(Failure::input(anyhow!("--{what} {v}: a distance ≥ 0 (m)")))
+        }
+    };
+    let only = |what: &str, given: bool| -> Result<(), Failure> {
+        if given {
+            Err(Failure::input(anyhow!(
+                "--{what} belongs to another manoeuvre than `{:?}`",
+                args.maneuver
+            )))
+        } else {
+            Ok(())
+        }
+    };
+    match args.maneuver {
+        Maneuver::Straight => {
+            only("radius", args.radius.is_some())?;
+            only("offset", args.offset.is_some())?;
+            Ok(Path::Straight)
+        }
+        Maneuver::Circle => {
+            only("offset", args.offset.is_some())?;
+            let radius = args.radius.ok_or_else(|| {
+                Failure::input(anyhow!(
+                    "`circle` needs --radius R (m; > 0 left, < 0 right)"
+                ))
+            })?;
+            if !(radius.is_finite() && radius.abs() >= 1.0) {
+                return Err(Failure::input(anyhow!(
+                    "--radius {radius}: a finite radius of at least 1 m in size"
+                )));
+            }
+            Ok(Path::Circle {
+                lead_in: lead(args.lead_in, "lead-in")?,
+                radius,
+            })
+        }
+        Maneuver::LaneChange => {
+            only("radius", args.radius.is_some())?;
+            let (Some(offset), Some(length)) = (args.offset, args.length) else {
+                return Err(Failure::input(anyhow!(
+                    "`lane-change` needs --offset D (m) and --length L (m)"
+                )));
+            };
+            if !(offset.is_finite() && offset != 0.0 && length.is_finite() && length > 0.0) {
+                return Err(Failure::input(anyhow!(
+                    "--offset {offset} --length {length}: a finite offset ≠ 0 and a length > 0 (m)"
+                )));
+            }
+            Ok(Path::LaneChange {
+                start: lead(args.lane_start, "lane-start")?,
+                length,
+                offset,
+            })
+        }
+    }
+}
+
 /// Runs `wobble simulate`.
 pub fn run(args: SimulateArgs) -> Result<(), Failure> {
-    if !args.no_rider {
-        return Err(Failure::input(anyhow!(
-            "the PID + preview rider is not in this version yet: `--no-rider` simulates the \
-             free response (drive torque held, nobody steering)"
-        )));
-    }
     if !(args.speed.is_finite() && args.speed > 0.0) {
         return Err(Failure::input(anyhow!(
             "--speed {}: a speed > 0 (m/s)",
             args.speed
         )));
     }
+    if args.no_rider && args.maneuver != Maneuver::Straight {
+        return Err(Failure::input(anyhow!(
+            "--no-rider: only `straight` is ridden by nobody (a path needs the rider)"
+        )));
+    }
+    if !(args.steady_part > 0.0 && args.steady_part <= 1.0) {
+        return Err(Failure::input(anyhow!(
+            "--steady-part {}: a fraction in (0, 1]",
+            args.steady_part
+        )));
+    }
+    let path = path_of(&args)?;
     let pulse = match args.pulse.as_slice() {
         [] => None,
         [torque, duration] if torque.is_finite() && *duration > 0.0 && duration.is_finite() => {
@@ -124,8 +237,36 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         rate: args.rate,
         cutoff: args.cutoff,
     };
-    let history = free_response(&model, args.speed, pulse, record, Method::default())
-        .map_err(simulate_failure)?;
+    let run = if args.no_rider {
+        Run {
+            history: free_response(&model, args.speed, pulse, record, Method::default())
+                .map_err(simulate_failure)?,
+            pulse,
+            ridden: None,
+        }
+    } else {
+        let ride_it = Ride {
+            path,
+            target: SpeedTarget::Constant(args.speed),
+            pulse,
+            settings: model.spec.rider.clone(),
+        };
+        let ridden = ride(&model, &ride_it, record, Method::default()).map_err(simulate_failure)?;
+        warn_design(&ridden.design, &model.spec.rider);
+        if ridden.torque_limited > 0.0 {
+            eprintln!(
+                "warning: the rider's steer torque was at its limit ({} N m, rider.max_steer_torque) \
+                 for {:.3} s",
+                model.spec.rider.max_steer_torque, ridden.torque_limited
+            );
+        }
+        Run {
+            history: ridden.history,
+            pulse,
+            ridden: Some((ridden.design, ridden.torque_limited)),
+        }
+    };
+    let history = &run.history;
     if let Some(why) = &history.stopped {
         eprintln!("warning: the run stopped early: {why}");
     }
@@ -141,19 +282,81 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         }
     }
     if let Some(dir) = &args.plot {
-        let title = format!(
-            "{}: free response at {} m/s",
-            args.vehicle.vehicle.display(),
-            args.speed
-        );
-        for path in wobble::plot::write_simulation_figures(&title, &history, dir)
+        let what = match (run.ridden.is_some(), path) {
+            (false, _) => format!("free response at {} m/s", args.speed),
+            (true, p) => format!("rider on {} at {} m/s", p.describe(), args.speed),
+        };
+        let title = format!("{}: {what}", args.vehicle.vehicle.display());
+        for path in wobble::plot::write_simulation_figures(&title, history, dir)
             .map_err(Failure::analysis)?
         {
             eprintln!("wrote {}", path.display());
         }
     }
-    report(&args, pulse, &history);
+    report(&args, &run);
     Ok(())
+}
+
+/// Says out loud where the rider's design is not stable: in straight running, or in a turn
+/// of the path with the straight-running gains.
+fn warn_design(design: &[DesignPoint], settings: &wobble::sim::rider::RiderSettings) {
+    for d in design {
+        if !d.stable() {
+            eprintln!(
+                "warning: at {} m/s the rider's closed loop is unstable in straight running \
+                 (largest real part {:+.3} 1/s){}",
+                d.speed,
+                d.abscissa,
+                if settings.roll_gain.is_some() || settings.path_gain.is_some() {
+                    " with the gains the [rider] table fixes"
+                } else {
+                    ": no gains in the design's range stabilize it"
+                }
+            );
+        }
+        for (k, real) in d.curvatures.iter().skip(1).zip(&d.turns_real) {
+            if *real >= 0.0 {
+                eprintln!(
+                    "warning: at {} m/s on the path's {:.1} m turn the rider's closed loop \
+                     (straight-running gains) is unstable: largest real part {:+.3} 1/s; \
+                     expect the oscillation to grow (docs/rider.md)",
+                    d.speed,
+                    1.0 / k,
+                    real
+                );
+            }
+        }
+    }
+}
+
+/// The steady summary over the samples from `from` (s): means of the steer torques, roll
+/// and steer, the RMS path error and the mean |speed − target|.
+fn steady_summary(h: &TimeHistory, from: f64) -> Option<serde_json::Value> {
+    let time = h.channel("time").expect("a channel");
+    let start = time.partition_point(|t| *t < from);
+    if start >= time.len() {
+        return None; // the run stopped before the steady part
+    }
+    let part = |name: &str| -> Vec<f64> { h.channel(name).expect("a channel")[start..].to_vec() };
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+    let path = part("path_error");
+    let (speed, target) = (part("speed"), part("target_speed"));
+    let speed_error: Vec<f64> = speed
+        .iter()
+        .zip(&target)
+        .map(|(v, t)| (v - t).abs())
+        .collect();
+    Some(serde_json::json!({
+        "from": from,
+        "steer_torque": mean(&part("steer_torque")),
+        "steer_torque_filtered": mean(&part("steer_torque_filtered")),
+        "roll_deg": mean(&part("roll_deg")),
+        "steer_deg": mean(&part("steer_deg")),
+        "path_error_rms": mean(&path.iter().map(|e| e * e).collect::<Vec<_>>()).sqrt(),
+        "path_error_max": path.iter().fold(0.0f64, |m, e| m.max(e.abs())),
+        "speed_error": mean(&speed_error),
+        "speed_error_max": speed_error.iter().fold(0.0f64, |m, e| m.max(*e)),
+    }))
 }
 
 /// The largest |value| of a channel and the channel's last value.
@@ -163,20 +366,31 @@ fn peak_and_last(h: &TimeHistory, name: &str) -> (f64, f64) {
     (peak, v.last().copied().unwrap_or(f64::NAN))
 }
 
-fn report(args: &SimulateArgs, pulse: Option<Pulse>, h: &TimeHistory) {
+fn report(args: &SimulateArgs, run: &Run) {
+    let h = &run.history;
     let (roll_peak, roll_last) = peak_and_last(h, "roll_deg");
     let (steer_peak, steer_last) = peak_and_last(h, "steer_deg");
     let (torque_peak, _) = peak_and_last(h, "steer_torque");
     let (_, speed_last) = peak_and_last(h, "speed");
     let (_, y_last) = peak_and_last(h, "y");
     let t_last = h.samples.last().map_or(0.0, |s| s[0]);
+    let steady_from = args.duration * (1.0 - args.steady_part);
+    let torque = h.channel("steer_torque").expect("a channel");
+    let entry = serde_json::json!({
+        "steer_torque_min": torque.iter().copied().fold(f64::INFINITY, f64::min),
+        "steer_torque_max": torque.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    });
+    let steady = run
+        .ridden
+        .as_ref()
+        .and_then(|_| steady_summary(h, steady_from));
     if args.vehicle.json {
-        let json = serde_json::json!({
+        let mut json = serde_json::json!({
             "vehicle": args.vehicle.vehicle.display().to_string(),
-            "maneuver": "straight",
-            "rider": false,
+            "maneuver": format!("{:?}", args.maneuver).to_lowercase(),
+            "rider": run.ridden.is_some(),
             "speed": args.speed,
-            "pulse": pulse.map(|p| serde_json::json!({"torque": p.torque, "duration": p.duration, "start": PULSE_START})),
+            "pulse": run.pulse.map(|p| serde_json::json!({"torque": p.torque, "duration": p.duration, "start": PULSE_START})),
             "rate": h.rate,
             "duration": args.duration,
             "samples": h.samples.len(),
@@ -184,6 +398,12 @@ fn report(args: &SimulateArgs, pulse: Option<Pulse>, h: &TimeHistory) {
             "peak": {"roll_deg": roll_peak, "steer_deg": steer_peak, "steer_torque": torque_peak},
             "final": {"time": t_last, "speed": speed_last, "roll_deg": roll_last, "steer_deg": steer_last, "y": y_last},
         });
+        if let Some((design, limited)) = &run.ridden {
+            json["steady"] = steady.clone().unwrap_or_default(); // null: stopped before it
+            json["entry"] = entry;
+            json["torque_limited"] = serde_json::json!(limited);
+            json["design"] = serde_json::to_value(design).expect("plain values");
+        }
         say!(
             "{}",
             serde_json::to_string_pretty(&json).expect("plain values")
@@ -202,5 +422,23 @@ fn report(args: &SimulateArgs, pulse: Option<Pulse>, h: &TimeHistory) {
             "at the end: speed {speed_last:.4} m/s, roll {roll_last:.4} deg, steer \
              {steer_last:.4} deg, y {y_last:.4} m"
         );
+        if run.ridden.is_some() && steady.is_none() {
+            say!("no steady part: the run stopped before {steady_from:.2} s");
+        }
+        if let Some(s) = steady {
+            say!(
+                "steady (from {steady_from:.2} s): steer torque {:.4} N m (filtered {:.4}), roll \
+                 {:.4} deg, steer {:.4} deg, path error RMS {:.4} m (max {:.4}), speed error \
+                 {:.4} m/s (max {:.4})",
+                s["steer_torque"].as_f64().unwrap_or(f64::NAN),
+                s["steer_torque_filtered"].as_f64().unwrap_or(f64::NAN),
+                s["roll_deg"].as_f64().unwrap_or(f64::NAN),
+                s["steer_deg"].as_f64().unwrap_or(f64::NAN),
+                s["path_error_rms"].as_f64().unwrap_or(f64::NAN),
+                s["path_error_max"].as_f64().unwrap_or(f64::NAN),
+                s["speed_error"].as_f64().unwrap_or(f64::NAN),
+                s["speed_error_max"].as_f64().unwrap_or(f64::NAN),
+            );
+        }
     }
 }

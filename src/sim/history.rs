@@ -6,7 +6,7 @@ use std::io::Write;
 use crate::model::{Inputs, MotorcycleModel};
 
 /// The channels, their units and what they are (CSV columns in this order).
-pub const CHANNELS: [(&str, &str, &str); 14] = [
+pub const CHANNELS: [(&str, &str, &str); 17] = [
     ("time", "s", "time"),
     ("x", "m", "ground x of the rear frame's origin"),
     ("y", "m", "ground y of the rear frame's origin (+ left)"),
@@ -28,28 +28,35 @@ pub const CHANNELS: [(&str, &str, &str); 14] = [
         "steer torque, zero-phase low-passed",
     ),
     ("drive_torque", "N m", "drive torque on the rear wheel"),
+    ("brake_torque", "N m", "front plus rear brake torque"),
     (
         "path_error",
         "m",
         "distance of the rear frame's origin from the path (+ left of it)",
+    ),
+    ("target_speed", "m/s", "the rider's target speed"),
+    (
+        "target_roll_deg",
+        "deg",
+        "the rider's target roll after its lag (0 with nobody steering)",
     ),
 ];
 
 /// One sample: the values of [`CHANNELS`] in order.
 pub type Sample = [f64; CHANNELS.len()];
 
-/// Full-state indices of the channels read from the state.
+/// Full-state indices of the channels read from the state (the rider reads them too).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Probe {
-    x: usize,
-    y: usize,
-    yaw: usize,
-    speed: usize,
-    roll: usize,
-    steer: usize,
-    roll_rate: usize,
-    steer_rate: usize,
-    yaw_rate: usize,
+    pub(crate) x: usize,
+    pub(crate) y: usize,
+    pub(crate) yaw: usize,
+    pub(crate) speed: usize,
+    pub(crate) roll: usize,
+    pub(crate) steer: usize,
+    pub(crate) roll_rate: usize,
+    pub(crate) steer_rate: usize,
+    pub(crate) yaw_rate: usize,
 }
 
 impl Probe {
@@ -71,10 +78,17 @@ impl Probe {
         }
     }
 
-    /// The sample at time `t` of the full state `x` with `inputs`; `steer_torque_filtered`
-    /// is NaN until [`TimeHistory::filter_steer_torque`]. The path error is the lateral
-    /// offset y: the path is the x axis (straight running from the origin).
-    pub fn sample(&self, t: f64, x: &[f64], inputs: &Inputs) -> Sample {
+    /// The sample at time `t` of the full state `x` with `inputs`, the signed distance from
+    /// the path `path_error` (m, + left of it) and the rider's `targets` (speed in m/s, roll
+    /// in rad); `steer_torque_filtered` is NaN until [`TimeHistory::filter_steer_torque`].
+    pub fn sample(
+        &self,
+        t: f64,
+        x: &[f64],
+        inputs: &Inputs,
+        path_error: f64,
+        targets: (f64, f64),
+    ) -> Sample {
         [
             t,
             x[self.x],
@@ -89,8 +103,21 @@ impl Probe {
             inputs.steer_torque,
             f64::NAN,
             inputs.drive_torque,
-            x[self.y],
+            inputs.front_brake + inputs.rear_brake,
+            path_error,
+            targets.0,
+            targets.1.to_degrees(),
         ]
+    }
+
+    /// Ground position (x, y) of the rear frame's origin (m) in the full state `x`.
+    pub fn position(&self, x: &[f64]) -> (f64, f64) {
+        (x[self.x], x[self.y])
+    }
+
+    /// Steer angle (rad) of the full state `x`.
+    pub fn steer(&self, x: &[f64]) -> f64 {
+        x[self.steer]
     }
 
     /// Roll (rad) of the full state `x`.

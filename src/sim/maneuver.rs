@@ -2,11 +2,13 @@
 //!
 //! - [`free_response`]: straight running at a speed from its trim, nobody steering (drive
 //!   torque held at its trim value), an optional steer-torque pulse — the free response a test
-//!   rider records for the modes (`wobble identify` reads it).
+//!   rider records for the modes (`wobble identify` reads it);
+//! - [`super::ride::ride`]: the PID + preview rider on a path at a target speed.
 
-use super::history::{Probe, TimeHistory};
+use super::history::{Probe, Sample, TimeHistory};
 use super::integrate::{integrate, Flow, IntegrateError, Method};
-use super::vehicles::{OpenLoop, Riding};
+use super::path::Path;
+use super::vehicles::{OpenLoop, Rider, Riding};
 use crate::analysis::trim::{straight_trim, TrimError};
 use crate::model::{Inputs, ModelError, MotorcycleModel};
 
@@ -15,6 +17,9 @@ pub const PULSE_START: f64 = 0.1;
 
 /// Roll beyond which the machine has fallen and the run ends (deg).
 pub const FALLEN_DEG: f64 = 60.0;
+
+/// Steer angle beyond which the front has flipped and the run ends (deg).
+pub const FLIPPED_DEG: f64 = 80.0;
 
 /// A steer-torque pulse.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,6 +53,12 @@ pub enum SimError {
     /// Bad settings.
     #[error("{0}")]
     Settings(String),
+    /// The rider's gains could not be designed.
+    #[error(transparent)]
+    Design(#[from] super::rider_design::DesignError),
+    /// A steady state the rider needs does not exist.
+    #[error(transparent)]
+    Steady(#[from] super::steady::SteadyError),
 }
 
 /// How long, how often, and the filtered torque's cut-off.
@@ -83,70 +94,122 @@ pub fn free_response(
     record: Record,
     method: Method,
 ) -> Result<TimeHistory, SimError> {
-    let Record {
-        duration,
-        rate,
-        cutoff,
-    } = record;
-    if !(rate > 2.0 * cutoff && cutoff > 0.0 && duration > 0.0) {
-        return Err(SimError::Settings(format!(
-            "need a duration > 0 and a cut-off > 0 below half the sample rate (duration \
-             {duration} s, rate {rate} Hz, cut-off {cutoff} Hz)"
-        )));
-    }
+    check_record(&record)?;
     let trim = straight_trim(model, speed)?;
     let x0 = model.full_from_reduced(&trim.state);
-    let steer = move |t: f64| trim.steer_torque + pulse.map_or(0.0, |p| p.at(t));
     let drive = trim.drive_torque;
-    let mut sim = Riding::new(
-        model,
-        OpenLoop {
-            drive_torque: drive,
-            steer_torque: steer,
-        },
-    );
-    let probe = Probe::of(model);
-    let mut samples = Vec::new();
-    let mut fallen = None;
-    let result = integrate(&mut sim, 0.0, &x0, duration, 1.0 / rate, method, |t, x| {
-        let inputs = Inputs {
-            steer_torque: steer(t),
-            drive_torque: drive,
-            ..Inputs::default()
-        };
-        let sample = probe.sample(t, x, &inputs);
-        samples.push(sample);
-        if probe.roll(x).to_degrees().abs() > FALLEN_DEG {
-            fallen = Some(format!(
-                "at t = {t:.3} s the roll passed {FALLEN_DEG}°: the machine has fallen"
-            ));
-            Flow::Stop
-        } else {
-            Flow::Continue
-        }
-    });
-    let stopped = match result {
-        Ok(_) => fallen,
-        Err(e) if samples.len() > 1 => Some(e.to_string()),
-        Err(e) => return Err(e.into()),
+    let rider = OpenLoop {
+        drive_torque: drive,
+        steer_torque: move |t: f64| trim.steer_torque + pulse.map_or(0.0, |p| p.at(t)),
     };
+    let observe = |t: f64, x: &[f64], z: &[f64]| (rider.act(model, t, x, z, &mut []), speed, 0.0);
+    let (samples, stopped) =
+        record_run(model, &rider, x0, &Path::Straight, record, method, observe)?;
     let pulse_text = pulse.map_or("no pulse".to_string(), |p| {
         format!(
             "steer-torque pulse {} N m for {} s from {PULSE_START} s",
             p.torque, p.duration
         )
     });
-    let mut history = TimeHistory {
-        description: format!(
+    finish(
+        format!(
             "wobble simulate: free response from straight running at {speed} m/s, drive torque \
-             held at {drive:.4} N m, nobody steering, {pulse_text}; {rate} Hz"
+             held at {drive:.4} N m, nobody steering, {pulse_text}; {} Hz",
+            record.rate
         ),
         samples,
-        rate,
+        stopped,
+        record,
+    )
+}
+
+/// The samples and the filtered torque into a history.
+pub(super) fn finish(
+    description: String,
+    samples: Vec<Sample>,
+    stopped: Option<String>,
+    record: Record,
+) -> Result<TimeHistory, SimError> {
+    let mut history = TimeHistory {
+        description,
+        samples,
+        rate: record.rate,
         stopped,
     };
     history
-        .filter_steer_torque(cutoff)
+        .filter_steer_torque(record.cutoff)
         .map_err(|e| SimError::Settings(e.to_string()))?;
     Ok(history)
+}
+
+/// Checks `record`'s numbers.
+pub(super) fn check_record(record: &Record) -> Result<(), SimError> {
+    let Record {
+        duration,
+        rate,
+        cutoff,
+    } = *record;
+    if rate > 2.0 * cutoff && cutoff > 0.0 && duration > 0.0 && duration.is_finite() {
+        Ok(())
+    } else {
+        Err(SimError::Settings(format!(
+            "need a duration > 0 and a cut-off > 0 below half the sample rate (duration \
+             {duration} s, rate {rate} Hz, cut-off {cutoff} Hz)"
+        )))
+    }
+}
+
+/// Integrates `model` ridden by `rider` from `x0` (the model's full state, then the rider's
+/// states) as `record` says and samples it; `observe(t, x, z)` says what the rider did at a
+/// sample (inputs, target speed in m/s, target roll in rad). A run that fails (a tyre leaves
+/// the ground, the machine falls past [`FALLEN_DEG`], the steer passes [`FLIPPED_DEG`]) ends there with what was computed and
+/// the reason; a failure before the first step is an error.
+pub(super) fn record_run<R: Rider>(
+    model: &MotorcycleModel,
+    rider: &R,
+    x0: Vec<f64>,
+    path: &Path,
+    record: Record,
+    method: Method,
+    observe: impl Fn(f64, &[f64], &[f64]) -> (Inputs, f64, f64),
+) -> Result<(Vec<Sample>, Option<String>), SimError> {
+    let mut sim = Riding::new(model, rider);
+    let n = sim.model_len();
+    let probe = Probe::of(model);
+    let mut samples = Vec::new();
+    let mut fallen = None;
+    let result = integrate(
+        &mut sim,
+        0.0,
+        &x0,
+        record.duration,
+        1.0 / record.rate,
+        method,
+        |t, x| {
+            let (xm, z) = x.split_at(n);
+            let (inputs, speed, roll) = observe(t, xm, z);
+            let (px, py) = probe.position(xm);
+            let path_error = -path.error_at(px, py).lateral;
+            samples.push(probe.sample(t, xm, &inputs, path_error, (speed, roll)));
+            if probe.roll(xm).to_degrees().abs() > FALLEN_DEG {
+                fallen = Some(format!(
+                    "at t = {t:.3} s the roll passed {FALLEN_DEG}°: the machine has fallen"
+                ));
+                Flow::Stop
+            } else if probe.steer(xm).to_degrees().abs() > FLIPPED_DEG {
+                fallen = Some(format!(
+                    "at t = {t:.3} s the steer angle passed {FLIPPED_DEG}°: the front has flipped"
+                ));
+                Flow::Stop
+            } else {
+                Flow::Continue
+            }
+        },
+    );
+    let stopped = match result {
+        Ok(_) => fallen,
+        Err(e) if samples.len() > 1 => Some(e.to_string()),
+        Err(e) => return Err(e.into()),
+    };
+    Ok((samples, stopped))
 }

@@ -7,11 +7,17 @@
 //! - [`filter`]: zero-phase low-pass filtering of sampled signals (the filtered steer torque);
 //! - [`history`]: the recorded channels and their CSV; [`maneuver`]: what is simulated;
 //! - [`path`]: paths in the ground plane (straight, circle after a lead-in, lane change) and
-//!   where a point is relative to them, for the rider to follow.
+//!   where a point is relative to them, for the rider to follow;
+//! - [`rider`]: the PID + preview rider, its gains from the linear model ([`rider_design`]) and
+//!   the steady states its feed-forward and gains come from ([`steady`]); [`ride`]: the ridden manoeuvres.
 
 pub mod filter;
 pub mod history;
 pub mod integrate;
 pub mod maneuver;
 pub mod path;
+pub mod ride;
+pub mod rider;
+pub mod rider_design;
+pub mod steady;
 pub mod vehicles;

@@ -98,6 +98,41 @@ impl Path {
     }
 }
 
+impl Path {
+    /// The curvatures (1/m, + left) the path takes besides 0: what a feed-forward must cover.
+    pub fn curvatures(&self) -> Vec<f64> {
+        match *self {
+            Path::Straight => Vec::new(),
+            Path::Circle { radius, .. } => vec![1.0 / radius],
+            Path::LaneChange { length, offset, .. } => {
+                let peak = 0.5 * offset.abs() * (PI / length).powi(2);
+                vec![-peak, peak]
+            }
+        }
+    }
+
+    /// The path in words.
+    pub fn describe(&self) -> String {
+        match *self {
+            Path::Straight => "straight ahead".into(),
+            Path::Circle { lead_in, radius } => format!(
+                "a {} circle of radius {} m after {lead_in} m straight",
+                if radius > 0.0 { "left" } else { "right" },
+                radius.abs()
+            ),
+            Path::LaneChange {
+                start,
+                length,
+                offset,
+            } => format!(
+                "a lane change of {} m to the {} over {length} m from x = {start} m",
+                offset.abs(),
+                if offset > 0.0 { "left" } else { "right" }
+            ),
+        }
+    }
+}
+
 /// `a − b` wrapped into (−π, π].
 pub fn angle_difference(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(2.0 * PI);

@@ -15,31 +15,25 @@ pub trait Rider {
         self.len() == 0
     }
     /// The inputs at time `t` (s) for the model's full state `x` and the rider's states `z`,
-    /// with the rates of `z` in `dz`.
-    fn act(
-        &mut self,
-        model: &MotorcycleModel,
-        t: f64,
-        x: &[f64],
-        z: &[f64],
-        dz: &mut [f64],
-    ) -> Inputs;
+    /// with the rates of `z` in `dz`. A function of its arguments (no hidden state), so that
+    /// an observer can ask again what the rider did at a sample.
+    fn act(&self, model: &MotorcycleModel, t: f64, x: &[f64], z: &[f64], dz: &mut [f64]) -> Inputs;
 }
 
 /// Nobody: the drive torque held, the steer torque a given function of time (a pulse, zero).
-pub struct OpenLoop<F: FnMut(f64) -> f64> {
+pub struct OpenLoop<F: Fn(f64) -> f64> {
     /// Drive torque (N m).
     pub drive_torque: f64,
     /// Steer torque at t (N m).
     pub steer_torque: F,
 }
 
-impl<F: FnMut(f64) -> f64> Rider for OpenLoop<F> {
+impl<F: Fn(f64) -> f64> Rider for OpenLoop<F> {
     fn len(&self) -> usize {
         0
     }
 
-    fn act(&mut self, _: &MotorcycleModel, t: f64, _: &[f64], _: &[f64], _: &mut [f64]) -> Inputs {
+    fn act(&self, _: &MotorcycleModel, t: f64, _: &[f64], _: &[f64], _: &mut [f64]) -> Inputs {
         Inputs {
             steer_torque: (self.steer_torque)(t),
             drive_torque: self.drive_torque,
@@ -55,14 +49,14 @@ pub struct Riding<'a, R: Rider> {
     /// Its buffers.
     pub ws: ModelWorkspace,
     /// The rider.
-    pub rider: R,
+    pub rider: &'a R,
     /// The inputs of the last evaluation.
     pub inputs: Inputs,
 }
 
 impl<'a, R: Rider> Riding<'a, R> {
     /// `model` ridden by `rider`.
-    pub fn new(model: &'a MotorcycleModel, rider: R) -> Self {
+    pub fn new(model: &'a MotorcycleModel, rider: &'a R) -> Self {
         Riding {
             model,
             ws: ModelWorkspace::new(model),

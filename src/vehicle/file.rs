@@ -42,6 +42,8 @@ pub struct MotorcycleFile {
     pub aero: Option<AeroTable>,
     /// `[effects.NAME]` tables: parameter name → value (checked against the catalog).
     pub effects: Option<BTreeMap<String, BTreeMap<String, f64>>>,
+    /// The simulated rider's settings.
+    pub rider: Option<super::rider_table::RiderTable>,
 }
 
 /// The top-level tables of the motorcycle form (any of them marks a file as a motorcycle).
@@ -59,6 +61,7 @@ pub const MOTORCYCLE_TABLES: &[&str] = &[
     "drive",
     "brakes",
     "aero",
+    "rider",
 ];
 
 #[derive(Debug, Deserialize)]

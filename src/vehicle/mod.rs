@@ -12,6 +12,7 @@ pub mod build;
 pub mod effects;
 mod error;
 mod file;
+mod rider_table;
 mod source;
 pub mod spec;
 mod validate;

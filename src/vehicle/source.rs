@@ -97,9 +97,22 @@ impl<'a> Document<'a> {
             .last()
             .map_or(self.text.len() + 1, |(s, t)| s + t.len() + 1);
 
-        if let ["effects", name, key] = components[..] {
+        match components[..] {
             // an effect is switched on from the command line: its table need not exist
-            add_effect_key(self.root.get_mut(), name, key, start..start + text.len());
+            ["effects", name, key] => add_key(
+                self.root.get_mut(),
+                &["effects", name],
+                key,
+                start..start + text.len(),
+            ),
+            // nor need the rider's
+            ["rider", key] => add_key(
+                self.root.get_mut(),
+                &["rider"],
+                key,
+                start..start + text.len(),
+            ),
+            _ => {}
         }
         let target = find_mut(self.root.get_mut(), &components).map_err(fail)?;
         let parsed = match DeValue::parse(value) {
@@ -184,28 +197,27 @@ impl<'a> Document<'a> {
 /// Makes `effects.NAME.KEY` exist (empty tables, a placeholder 0 for the value) so that
 /// `--set effects.NAME.KEY=VALUE` can switch an effect on; the catalog check comes later with
 /// the rest of the file's checks. `span`: the override's place in the source map.
-fn add_effect_key<'a>(root: &mut DeTable<'a>, name: &'a str, key: &'a str, span: Range<usize>) {
-    let table_in = |parent: &mut DeTable<'a>, k: &'a str| {
-        if parent.get_mut(k).is_none() {
-            parent.insert(
-                Spanned::new(span.clone(), Cow::Borrowed(k)),
+/// Adds `key` (as 0, a placeholder the override replaces) under the tables `tables` from the
+/// root, creating the tables where missing, unless it is there already.
+fn add_key<'a>(root: &mut DeTable<'a>, tables: &[&'a str], key: &'a str, span: Range<usize>) {
+    let mut table = root;
+    for &name in tables {
+        if table.get_mut(name).is_none() {
+            table.insert(
+                Spanned::new(span.clone(), Cow::Borrowed(name)),
                 Spanned::new(span.clone(), DeValue::Table(DeTable::new())),
             );
         }
-    };
-    table_in(root, "effects");
-    let Some(DeValue::Table(effects)) = root.get_mut("effects").map(|v| v.get_mut()) else {
-        return;
-    };
-    table_in(effects, name);
-    let Some(DeValue::Table(effect)) = effects.get_mut(name).map(|v| v.get_mut()) else {
-        return;
-    };
-    if effect.get_mut(key).is_none() {
+        let Some(DeValue::Table(inner)) = table.get_mut(name).map(|v| v.get_mut()) else {
+            return;
+        };
+        table = inner;
+    }
+    if table.get_mut(key).is_none() {
         if let Ok(zero) = DeValue::parse("0") {
-            effect.insert(
+            table.insert(
                 Spanned::new(span.clone(), Cow::Borrowed(key)),
-                Spanned::new(span.clone(), zero.into_inner()),
+                Spanned::new(span, zero.into_inner()),
             );
         }
     }

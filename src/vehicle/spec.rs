@@ -54,6 +54,8 @@ pub struct MotorcycleSpec {
     pub aero: Option<Aero>,
     /// The effects the file enables (`[effects.NAME]`), by name.
     pub effects: Vec<EnabledEffect>,
+    /// The simulated rider (`[rider]`; the defaults without one).
+    pub rider: crate::sim::rider::RiderSettings,
 }
 
 /// The layout of the motorcycle at the design position (seed 003's Table 1 quantities).

@@ -358,6 +358,7 @@ pub(crate) fn motorcycle(
         .map(|a| aero(&check, a, &refs))
         .transpose()?;
 
+    let rider = super::rider_table::rider(&check, raw.rider.as_ref())?;
     let effects = effects(&check, raw.effects.as_ref(), VehicleForm::Motorcycle)?;
     warn_unused_aero_keys(&check, raw.effects.as_ref(), aero.is_some());
     let spec = MotorcycleSpec {
@@ -375,6 +376,7 @@ pub(crate) fn motorcycle(
         brakes,
         aero,
         effects,
+        rider,
     };
     plausible_machine(&check, &spec)?;
     Ok((spec, check.into_warnings()))
