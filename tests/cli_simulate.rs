@@ -97,7 +97,7 @@ fn bad_input_is_exit_2_and_nothing_written() {
     let dir = scratch("cli_simulate", "bad");
     let out = dir.join("never.csv");
     let never = out.display().to_string();
-    let cases: [&[&str]; 9] = [
+    let cases: [&[&str]; 12] = [
         &[
             "simulate",
             LIGHT,
@@ -196,6 +196,51 @@ fn bad_input_is_exit_2_and_nothing_written() {
         ],
         &[
             "simulate",
+            LIGHT,
+            "--maneuver",
+            "circle",
+            "--radius",
+            "50",
+            "--speed",
+            "8",
+            "--accel",
+            "0.1",
+            "--out",
+            &never,
+        ],
+        &[
+            "simulate",
+            LIGHT,
+            "--maneuver",
+            "circle",
+            "--radius",
+            "50",
+            "--speed",
+            "8",
+            "--accel",
+            "0.1",
+            "--until-speed",
+            "10",
+            "--extrapolate",
+            "--out",
+            &never,
+        ],
+        &[
+            "simulate",
+            LIGHT,
+            "--maneuver",
+            "straight",
+            "--speed",
+            "8",
+            "--accel",
+            "0.1",
+            "--until-speed",
+            "10",
+            "--out",
+            &never,
+        ],
+        &[
+            "simulate",
             "vehicles/whipple-benchmark.toml",
             "--maneuver",
             "straight",
@@ -223,6 +268,9 @@ fn bad_input_is_exit_2_and_nothing_written() {
         (2, "--length"),
         (3, "rider.preview_time"),
         (4, "preview"),
+        (8, "--until-speed"),
+        (9, "two or more"),
+        (10, "circle"),
     ] {
         let run = wobble(cases[case]);
         assert!(

@@ -188,3 +188,70 @@ fn a_lane_change_ends_in_the_other_lane() {
     assert!(roll.iter().copied().fold(0.0, f64::min) < -1.0);
     assert!(roll.iter().copied().fold(0.0, f64::max) > 1.0);
 }
+
+#[test]
+fn fig_12b_slow_accelerations_extrapolate_to_the_steady_turns() {
+    use wobble::sim::accelerate::{accelerate_on_circle, AccelerateOnCircle};
+    let model = light_motorcycle::model();
+    let asked = AccelerateOnCircle {
+        radius: 50.0,
+        from: 8.0,
+        to: 18.0,
+        accels: vec![0.05, 0.10, 0.15],
+        settings: RiderSettings::default(),
+    };
+    let sweep = accelerate_on_circle(&model, &asked, 50.0, 5.0, Method::default()).unwrap();
+    for r in &sweep.runs {
+        assert!(
+            r.ridden.history.stopped.is_none(),
+            "{}: {:?}",
+            r.accel,
+            r.ridden.history.stopped
+        );
+        assert!(
+            r.torque.iter().all(Option::is_some),
+            "{} m/s² missed a speed",
+            r.accel
+        );
+    }
+    let extrapolated = sweep.extrapolated();
+    let mut worst = 0.0f64;
+    for (v, e) in sweep.speeds.iter().zip(&extrapolated) {
+        let direct = steady_turn(&model, *v, Turn::Radius(50.0))
+            .unwrap()
+            .steer_torque;
+        let e = e.expect("three runs reach every speed");
+        let miss = (e - direct).abs();
+        assert!(
+            miss < (0.05 * direct.abs()).max(0.3),
+            "{v} m/s: extrapolated {e} N m, direct {direct} N m"
+        );
+        worst = worst.max(miss / direct.abs());
+    }
+    // the faster the acceleration, the more torque at the same speed (the seed's ordering)
+    let mid = sweep.speeds.len() / 2;
+    let at_mid: Vec<f64> = sweep.runs.iter().map(|r| r.torque[mid].unwrap()).collect();
+    assert!(at_mid[0] > at_mid[1] && at_mid[1] > at_mid[2], "{at_mid:?}");
+    eprintln!(
+        "extrapolated within {:.2} % of the direct torque",
+        100.0 * worst
+    );
+}
+
+#[test]
+fn a_second_lap_stays_on_the_circle() {
+    // the lead-in's ray meets the circle where a lap ends: it must not catch the rider there
+    let model = light_motorcycle::model();
+    let r = ride_at(
+        &model,
+        Path::Circle {
+            lead_in: 20.0,
+            radius: 40.0,
+        },
+        12.0,
+        50.0,
+    );
+    assert!(r.history.stopped.is_none(), "{:?}", r.history.stopped);
+    let path_error = largest(&after(&r, "path_error", 12.0));
+    assert!(path_error < 0.05, "path error {path_error} m over two laps");
+}

@@ -1,5 +1,6 @@
 //! Subcommands of the `wobble` binary.
 
+mod accelerate_cmd;
 mod batch;
 mod compare_cmd;
 mod corner_cmd;

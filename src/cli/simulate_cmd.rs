@@ -81,6 +81,17 @@ pub struct SimulateArgs {
         allow_negative_numbers = true
     )]
     pub pulse: Vec<f64>,
+    /// Accelerations along the circle (m/s², comma list; seed 003 Fig 12b): from the steady
+    /// turn at `--speed`, held 3 s, up to `--until-speed`; the steer torque against speed per
+    /// acceleration (the duration follows from the ramp; `--out` writes the table).
+    #[arg(long, value_delimiter = ',')]
+    pub accel: Vec<f64>,
+    /// The last speed of `--accel` (m/s).
+    #[arg(long)]
+    pub until_speed: Option<f64>,
+    /// With `--accel`: extrapolate the torque at each speed linearly to zero acceleration.
+    #[arg(long)]
+    pub extrapolate: bool,
     /// Nobody steering: the drive torque held at its trim value (the free response; only
     /// with `straight`).
     #[arg(long)]
@@ -106,7 +117,7 @@ pub struct SimulateArgs {
     pub plot: Option<PathBuf>,
 }
 
-fn simulate_failure(e: SimError) -> Failure {
+pub fn simulate_failure(e: SimError) -> Failure {
     match e {
         SimError::Settings(_) => Failure::input(e),
         e => Failure::analysis(e),
@@ -232,6 +243,19 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         check_directory(dir).map_err(Failure::input)?;
     }
     let model = args.vehicle.load_motorcycle("simulate")?;
+    if !args.accel.is_empty() {
+        let Path::Circle { radius, .. } = path else {
+            return Err(Failure::input(anyhow!(
+                "--accel: accelerating is on a circle (`--maneuver circle --radius R`)"
+            )));
+        };
+        return super::accelerate_cmd::run(&args, &model, radius, out.as_ref());
+    }
+    if args.until_speed.is_some() || args.extrapolate {
+        return Err(Failure::input(anyhow!(
+            "--until-speed and --extrapolate go with --accel"
+        )));
+    }
     let record = Record {
         duration: args.duration,
         rate: args.rate,

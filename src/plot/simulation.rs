@@ -4,9 +4,10 @@
 
 use std::path::{Path, PathBuf};
 
-use super::figure::{Figure, LegendPos, Line, Series};
+use super::figure::{Figure, LegendPos, Line, Marker, Series};
 use super::render::{render, render_stack};
 use super::PlotError;
+use crate::sim::accelerate::AccelSweep;
 use crate::sim::history::TimeHistory;
 
 /// Size of each time panel, pixels.
@@ -51,4 +52,42 @@ pub fn write_simulation_figures(
     ));
     written.extend(render(&path, dir, "path")?);
     Ok(written)
+}
+
+/// Writes `<dir>/accel-torque.{png,svg}`: the filtered steer torque against speed for each
+/// acceleration of `sweep`, the extrapolation to zero (dashed) and the direct steady turns
+/// (markers) — seed 003 Fig 12b.
+pub fn write_accel_figure(
+    title: &str,
+    sweep: &AccelSweep,
+    extrapolated: Option<&[Option<f64>]>,
+    direct: &[Option<f64>],
+    dir: &Path,
+) -> Result<Vec<PathBuf>, PlotError> {
+    let curve = |values: &[Option<f64>]| -> Vec<(f64, f64)> {
+        sweep
+            .speeds
+            .iter()
+            .zip(values)
+            .filter_map(|(v, t)| t.map(|t| (*v, t)))
+            .collect()
+    };
+    let mut fig =
+        Figure::new(title, "Speed (m/s)", "Steer torque (N m)").with_legend(LegendPos::Best, None);
+    for r in &sweep.runs {
+        fig.push(Series::line(format!("{} m/s²", r.accel), curve(&r.torque)));
+    }
+    if let Some(e) = extrapolated {
+        fig.push(
+            Series::line("extrapolated to 0 m/s²", curve(e))
+                .with_line(Line::Dashed)
+                .with_width(2.0),
+        );
+    }
+    fig.push(Series::scatter(
+        "direct steady turn",
+        curve(direct),
+        Marker::Circle,
+    ));
+    render(&fig, dir, "accel-torque")
 }

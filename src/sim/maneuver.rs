@@ -102,9 +102,13 @@ pub fn free_response(
         drive_torque: drive,
         steer_torque: move |t: f64| trim.steer_torque + pulse.map_or(0.0, |p| p.at(t)),
     };
-    let observe = |t: f64, x: &[f64], z: &[f64]| (rider.act(model, t, x, z, &mut []), speed, 0.0);
-    let (samples, stopped) =
-        record_run(model, &rider, x0, &Path::Straight, record, method, observe)?;
+    let probe = Probe::of(model);
+    let observe = |t: f64, x: &[f64], z: &[f64]| {
+        let inputs = rider.act(model, t, x, z, &mut []);
+        let (px, py) = probe.position(x);
+        (inputs, speed, 0.0, -Path::Straight.error_at(px, py).lateral)
+    };
+    let (samples, stopped) = record_run(model, &rider, x0, record, method, observe)?;
     let pulse_text = pulse.map_or("no pulse".to_string(), |p| {
         format!(
             "steer-torque pulse {} N m for {} s from {PULSE_START} s",
@@ -161,17 +165,17 @@ pub(super) fn check_record(record: &Record) -> Result<(), SimError> {
 
 /// Integrates `model` ridden by `rider` from `x0` (the model's full state, then the rider's
 /// states) as `record` says and samples it; `observe(t, x, z)` says what the rider did at a
-/// sample (inputs, target speed in m/s, target roll in rad). A run that fails (a tyre leaves
+/// sample and where the machine is (inputs, target speed in m/s, target roll in rad, distance
+/// from the path in m, + left of it). A run that fails (a tyre leaves
 /// the ground, the machine falls past [`FALLEN_DEG`], the steer passes [`FLIPPED_DEG`]) ends there with what was computed and
 /// the reason; a failure before the first step is an error.
 pub(super) fn record_run<R: Rider>(
     model: &MotorcycleModel,
     rider: &R,
     x0: Vec<f64>,
-    path: &Path,
     record: Record,
     method: Method,
-    observe: impl Fn(f64, &[f64], &[f64]) -> (Inputs, f64, f64),
+    observe: impl Fn(f64, &[f64], &[f64]) -> (Inputs, f64, f64, f64),
 ) -> Result<(Vec<Sample>, Option<String>), SimError> {
     let mut sim = Riding::new(model, rider);
     let n = sim.model_len();
@@ -187,9 +191,7 @@ pub(super) fn record_run<R: Rider>(
         method,
         |t, x| {
             let (xm, z) = x.split_at(n);
-            let (inputs, speed, roll) = observe(t, xm, z);
-            let (px, py) = probe.position(xm);
-            let path_error = -path.error_at(px, py).lateral;
+            let (inputs, speed, roll, path_error) = observe(t, xm, z);
             samples.push(probe.sample(t, xm, &inputs, path_error, (speed, roll)));
             if probe.roll(xm).to_degrees().abs() > FALLEN_DEG {
                 fallen = Some(format!(

@@ -9,8 +9,10 @@
 //! - [`path`]: paths in the ground plane (straight, circle after a lead-in, lane change) and
 //!   where a point is relative to them, for the rider to follow;
 //! - [`rider`]: the PID + preview rider, its gains from the linear model ([`rider_design`]) and
-//!   the steady states its feed-forward and gains come from ([`steady`]); [`ride`]: the ridden manoeuvres.
+//!   the steady states its feed-forward and gains come from ([`steady`]); [`ride`]: the ridden manoeuvres; [`accelerate`]: slow accelerations on
+//!   a circle and their extrapolation to zero (seed 003 Fig 12b).
 
+pub mod accelerate;
 pub mod filter;
 pub mod history;
 pub mod integrate;

@@ -40,6 +40,21 @@ pub struct PathError {
 }
 
 impl Path {
+    /// The path relative to the point (`x`, `y`) of a machine that has travelled
+    /// `travelled` m: once past a quarter of a circle after its lead-in, the circle alone (the
+    /// lead-in's ray meets the circle where a lap ends, and would otherwise catch the machine
+    /// there).
+    pub fn error_after(&self, x: f64, y: f64, travelled: f64) -> PathError {
+        match *self {
+            Path::Circle { lead_in, radius }
+                if travelled > lead_in + 0.5 * std::f64::consts::PI * radius.abs() =>
+            {
+                on_circle(x, y, lead_in, radius)
+            }
+            _ => self.error_at(x, y),
+        }
+    }
+
     /// The path relative to the point (`x`, `y`).
     pub fn error_at(&self, x: f64, y: f64) -> PathError {
         let straight = PathError {
@@ -50,14 +65,7 @@ impl Path {
         match *self {
             Path::Straight => straight,
             Path::Circle { lead_in, radius } => {
-                let (cx, cy) = (lead_in, radius);
-                let (dx, dy) = (x - cx, y - cy);
-                let d = dx.hypot(dy);
-                let on_circle = PathError {
-                    lateral: radius.signum() * (d - radius.abs()),
-                    heading: dy.atan2(dx) + radius.signum() * 0.5 * PI,
-                    curvature: 1.0 / radius,
-                };
+                let d = (x - lead_in).hypot(y - radius);
                 // the ray x ≤ lead_in or the circle, whichever is nearer
                 let to_ray = if x <= lead_in {
                     y.abs()
@@ -67,7 +75,7 @@ impl Path {
                 if x <= lead_in && to_ray < (d - radius.abs()).abs() {
                     straight
                 } else {
-                    on_circle
+                    on_circle(x, y, lead_in, radius)
                 }
             }
             Path::LaneChange {
@@ -130,6 +138,16 @@ impl Path {
                 if offset > 0.0 { "left" } else { "right" }
             ),
         }
+    }
+}
+
+/// The circle of a [`Path::Circle`] relative to (`x`, `y`).
+fn on_circle(x: f64, y: f64, lead_in: f64, radius: f64) -> PathError {
+    let (dx, dy) = (x - lead_in, y - radius);
+    PathError {
+        lateral: radius.signum() * (dx.hypot(dy) - radius.abs()),
+        heading: dy.atan2(dx) + radius.signum() * 0.5 * PI,
+        curvature: 1.0 / radius,
     }
 }
 

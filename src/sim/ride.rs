@@ -6,7 +6,7 @@ use super::history::TimeHistory;
 use super::integrate::Method;
 use super::maneuver::{check_record, finish, record_run, Pulse, Record, SimError, PULSE_START};
 use super::path::Path;
-use super::rider::{PreviewRider, RiderSettings, SpeedTarget};
+use super::rider::{PreviewRider, RiderSettings, SpeedTarget, STATES};
 use super::rider_design::{design_speeds, schedule, DesignPoint};
 use super::steady::solve;
 use super::vehicles::Rider;
@@ -84,12 +84,12 @@ pub fn ride(
     let mut x0 = model.full_from_reduced(&start_state);
     x0.extend(rider.initial_states(start_roll));
     let observe = |t: f64, x: &[f64], z: &[f64]| {
-        let mut dz = [0.0; 4];
+        let mut dz = [0.0; STATES];
         let (mut inputs, intent) = rider.decide(t, x, z, &mut dz);
         inputs.steer_torque += ride.pulse.map_or(0.0, |p| p.at(t));
-        (inputs, intent.speed, intent.roll)
+        (inputs, intent.speed, intent.roll, intent.path_error)
     };
-    let (samples, stopped) = record_run(model, &pulsed, x0, &ride.path, record, method, observe)?;
+    let (samples, stopped) = record_run(model, &pulsed, x0, record, method, observe)?;
     let history = finish(
         describe(ride, &design, record.rate),
         samples,

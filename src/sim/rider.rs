@@ -185,8 +185,8 @@ impl SpeedTarget {
 const PLAN_POINTS: usize = 8;
 
 /// Number of the rider's states: ∫ speed error, ∫ roll error, lagged target roll, filtered
-/// roll rate.
-const STATES: usize = 4;
+/// roll rate, distance travelled (m; where on the path it is, [`Path::error_after`]).
+pub const STATES: usize = 5;
 
 /// The PID + preview rider on a path at a target speed (see the module docs).
 #[derive(Debug, Clone)]
@@ -216,6 +216,8 @@ pub struct Intent {
     pub speed: f64,
     /// Target roll after its lag (rad).
     pub roll: f64,
+    /// Distance from the path (m, + left of it).
+    pub path_error: f64,
     /// The steer torque was at its limit.
     pub torque_limited: bool,
 }
@@ -245,9 +247,10 @@ impl PreviewRider {
     }
 
     /// The rider's initial states for a start in steady running at the target's first speed
-    /// with roll `roll` (rad): integrals zero, the target roll at `roll`, the roll rate zero.
+    /// with roll `roll` (rad): integrals zero, the target roll at `roll`, the roll rate zero,
+    /// nothing travelled.
     pub fn initial_states(&self, roll: f64) -> [f64; STATES] {
-        [0.0, 0.0, roll, 0.0]
+        [0.0, 0.0, roll, 0.0, 0.0]
     }
 
     /// The inputs and the intent at `t` for the model's full state `x` and the rider's states
@@ -258,7 +261,8 @@ impl PreviewRider {
         let (speed, roll, roll_rate) = (x[v.speed], x[v.roll], x[v.roll_rate]);
         let (target_speed, target_accel) = self.target.at(t);
         let (px, py) = (x[v.x], x[v.y]);
-        let near = self.path.error_at(px, py);
+        let travelled = z[4];
+        let near = self.path.error_after(px, py, travelled);
         let (sin, cos) = x[v.yaw].sin_cos();
         // the curvature the rider plans for: the path's, averaged over the window from here to
         // 2·V·feed_forward_time ahead (along the arc of the nearest point's curvature) — a
@@ -268,9 +272,10 @@ impl PreviewRider {
         let planned = (0..=PLAN_POINTS)
             .map(|k| {
                 let (forward, left) = arc(near.curvature, window * k as f64 / PLAN_POINTS as f64);
-                let ahead = self.path.error_at(
+                let ahead = self.path.error_after(
                     px + forward * cos - left * sin,
                     py + forward * sin + left * cos,
+                    travelled + window * k as f64 / PLAN_POINTS as f64,
                 );
                 ahead.curvature
             })
@@ -294,6 +299,7 @@ impl PreviewRider {
         let raw_target = (ff.roll - gains.path * preview_error).clamp(-max_roll, max_roll);
         dz[2] = (raw_target - z[2]) / s.target_roll_lag;
         dz[3] = (roll_rate - z[3]) * 2.0 * std::f64::consts::PI * s.roll_rate_cutoff;
+        dz[4] = speed;
         let roll_error = z[2] - roll;
         let integral = if s.roll_integral_time > 0.0 {
             gains.roll / s.roll_integral_time * z[1]
@@ -335,6 +341,7 @@ impl PreviewRider {
         let intent = Intent {
             speed: target_speed,
             roll: z[2],
+            path_error: -near.lateral,
             torque_limited,
         };
         (inputs, intent)
