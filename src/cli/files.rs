@@ -16,7 +16,7 @@ use anyhow::{anyhow, bail};
 use wobble::input_file::non_regular_kind;
 
 /// Exit code after Ctrl-C or SIGTERM (128 + SIGINT, as shells report an interrupted command).
-const EXIT_INTERRUPTED: i32 = 130;
+pub const EXIT_INTERRUPTED: u8 = 130;
 
 /// Where a command writes one output: a regular file (created or replaced) or standard output.
 #[derive(Debug, Clone)]
@@ -239,14 +239,40 @@ fn temporaries() -> MutexGuard<'static, Vec<PathBuf>> {
         .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
-/// Creates the temporary file `tmp` (a new file: a leftover regular file of that name is
-/// replaced, anything else refused) and registers it, installing the signal handler once.
-fn create_temporary(tmp: &Path) -> std::io::Result<File> {
+/// From now on the first Ctrl-C / SIGTERM asks the running simulations to stop
+/// ([`wobble::sim::watch`]) so that what they computed is written; a second one ends the
+/// process as usual.
+pub fn stop_simulations_on_interrupt() {
+    GRACEFUL.store(true, std::sync::atomic::Ordering::SeqCst);
+    install_handler();
+}
+
+/// Whether the first interrupt stops the simulations instead of the process.
+static GRACEFUL: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Installs the Ctrl-C / SIGTERM handler, once.
+fn install_handler() {
     static HANDLER: Once = Once::new();
     HANDLER.call_once(|| {
         // fails only when a handler is already set, which this binary never does elsewhere
-        let _ = ctrlc::set_handler(remove_temporaries_and_exit);
+        let _ = ctrlc::set_handler(on_interrupt);
     });
+}
+
+/// The handler: in a simulation, the first interrupt asks it to stop; otherwise (and at the
+/// second) the temporaries go and the process ends.
+fn on_interrupt() {
+    if GRACEFUL.load(std::sync::atomic::Ordering::SeqCst) && !wobble::sim::watch::request_stop() {
+        eprintln!("\ninterrupted: stopping the simulation and writing what was computed (Ctrl-C again to abort)");
+        return;
+    }
+    remove_temporaries_and_exit();
+}
+
+/// Creates the temporary file `tmp` (a new file: a leftover regular file of that name is
+/// replaced, anything else refused) and registers it, installing the signal handler once.
+fn create_temporary(tmp: &Path) -> std::io::Result<File> {
+    install_handler();
     let mut list = temporaries();
     let create = || File::options().write(true).create_new(true).open(tmp);
     let file = match create() {
@@ -293,7 +319,7 @@ fn remove_temporaries_and_exit() {
         let _ = std::fs::remove_file(tmp);
     }
     eprintln!("interrupted");
-    std::process::exit(EXIT_INTERRUPTED);
+    std::process::exit(i32::from(EXIT_INTERRUPTED));
 }
 
 /// The up-front check of a command's `--csv FILE` and `--plot DIR` (bad targets are bad input,

@@ -37,7 +37,9 @@ pub enum Maneuver {
 /// gains are designed from the linear model at the run's speed and checked in its turns, and
 /// a check that fails is said. `straight --no-rider` is the free response with the drive
 /// torque held and nobody steering, after an optional `--pulse`: what `wobble identify` turns
-/// into modes. CSV columns (SI, angles in deg where the name says so): time, x, y, yaw_deg,
+/// into modes. On a terminal long runs show a progress bar; Ctrl-C stops the simulation at
+/// its next sample and writes what was computed (the CSV says so; exit code 130), a second
+/// Ctrl-C aborts. CSV columns (SI, angles in deg where the name says so): time, x, y, yaw_deg,
 /// speed, roll_deg, steer_deg, roll_rate, steer_rate, yaw_rate, steer_torque,
 /// steer_torque_filtered (zero-phase low-pass at `--cutoff`), drive_torque, brake_torque,
 /// path_error, target_speed, target_roll_deg.
@@ -243,13 +245,29 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         check_directory(dir).map_err(Failure::input)?;
     }
     let model = args.vehicle.load_motorcycle("simulate")?;
+    super::files::stop_simulations_on_interrupt();
     if !args.accel.is_empty() {
         let Path::Circle { radius, .. } = path else {
             return Err(Failure::input(anyhow!(
                 "--accel: accelerating is on a circle (`--maneuver circle --radius R`)"
             )));
         };
-        return super::accelerate_cmd::run(&args, &model, radius, out.as_ref());
+        let to = args.until_speed.unwrap_or(args.speed);
+        let expected: f64 = args
+            .accel
+            .iter()
+            .map(|a| {
+                (wobble::sim::accelerate::SETTLE
+                    + (to - args.speed).abs() / a
+                    + wobble::sim::accelerate::HOLD)
+                    * args.rate
+            })
+            .sum();
+        let progress = Progress::start(expected);
+        let result = super::accelerate_cmd::run(&args, &model, radius, out.as_ref());
+        drop(progress);
+        result?;
+        return interrupted();
     }
     if args.until_speed.is_some() || args.extrapolate {
         return Err(Failure::input(anyhow!(
@@ -261,6 +279,7 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         rate: args.rate,
         cutoff: args.cutoff,
     };
+    let progress = Progress::start(args.duration * args.rate);
     let run = if args.no_rider {
         Run {
             history: free_response(&model, args.speed, pulse, record, Method::default())
@@ -290,6 +309,7 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
             ridden: Some((ridden.design, ridden.torque_limited)),
         }
     };
+    drop(progress);
     let history = &run.history;
     if let Some(why) = &history.stopped {
         eprintln!("warning: the run stopped early: {why}");
@@ -318,7 +338,69 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         }
     }
     report(&args, &run);
-    Ok(())
+    interrupted()
+}
+
+/// Exit 130 after a Ctrl-C that stopped the simulation (what it computed is written).
+fn interrupted() -> Result<(), Failure> {
+    if wobble::sim::watch::stop_requested() {
+        Err(Failure {
+            error: anyhow!("interrupted: the outputs hold what was computed until then"),
+            code: super::files::EXIT_INTERRUPTED,
+        })
+    } else {
+        Ok(())
+    }
+}
+
+/// A progress bar over the samples the runs record, on a terminal and for long runs only,
+/// fed from [`wobble::sim::watch::samples`] by a thread.
+struct Progress {
+    bar: indicatif::ProgressBar,
+    done: std::sync::Arc<std::sync::atomic::AtomicBool>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Progress {
+    /// Samples beyond which a bar is shown (about 50 s at 200 Hz).
+    const LONG: f64 = 10_000.0;
+
+    fn start(expected: f64) -> Self {
+        use std::io::IsTerminal;
+        use std::sync::atomic::{AtomicBool, Ordering};
+        let done = std::sync::Arc::new(AtomicBool::new(false));
+        if !(std::io::stderr().is_terminal() && expected > Self::LONG) {
+            return Progress {
+                bar: indicatif::ProgressBar::hidden(),
+                done,
+                thread: None,
+            };
+        }
+        let bar = indicatif::ProgressBar::new(expected as u64);
+        let base = wobble::sim::watch::samples();
+        let (b, d) = (bar.clone(), done.clone());
+        let thread = std::thread::spawn(move || {
+            while !d.load(Ordering::Relaxed) {
+                b.set_position(wobble::sim::watch::samples() - base);
+                std::thread::sleep(std::time::Duration::from_millis(100));
+            }
+        });
+        Progress {
+            bar,
+            done,
+            thread: Some(thread),
+        }
+    }
+}
+
+impl Drop for Progress {
+    fn drop(&mut self) {
+        self.done.store(true, std::sync::atomic::Ordering::Relaxed);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+        self.bar.finish_and_clear();
+    }
 }
 
 /// Says out loud where the rider's design is not stable: in straight running, or in a turn

@@ -193,7 +193,11 @@ pub(super) fn record_run<R: Rider>(
             let (xm, z) = x.split_at(n);
             let (inputs, speed, roll, path_error) = observe(t, xm, z);
             samples.push(probe.sample(t, xm, &inputs, path_error, (speed, roll)));
-            if probe.roll(xm).to_degrees().abs() > FALLEN_DEG {
+            super::watch::sampled();
+            if super::watch::stop_requested() {
+                fallen = Some(format!("at t = {t:.3} s: interrupted"));
+                Flow::Stop
+            } else if probe.roll(xm).to_degrees().abs() > FALLEN_DEG {
                 fallen = Some(format!(
                     "at t = {t:.3} s the roll passed {FALLEN_DEG}°: the machine has fallen"
                 ));

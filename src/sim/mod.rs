@@ -10,7 +10,8 @@
 //!   where a point is relative to them, for the rider to follow;
 //! - [`rider`]: the PID + preview rider, its gains from the linear model ([`rider_design`]) and
 //!   the steady states its feed-forward and gains come from ([`steady`]); [`ride`]: the ridden manoeuvres; [`accelerate`]: slow accelerations on
-//!   a circle and their extrapolation to zero (seed 003 Fig 12b).
+//!   a circle and their extrapolation to zero (seed 003 Fig 12b); [`watch`]: progress and
+//!   the stop request of a running simulation.
 
 pub mod accelerate;
 pub mod filter;
@@ -23,3 +24,4 @@ pub mod rider;
 pub mod rider_design;
 pub mod steady;
 pub mod vehicles;
+pub mod watch;
