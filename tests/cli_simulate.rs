@@ -316,6 +316,9 @@ fn the_rider_on_fig_11s_circle_holds_the_torque_wobble_corner_gives() {
         "simulated {got} N m, corner {want} N m"
     );
     assert!(sim["steady"]["path_error_max"].as_f64().unwrap() < 0.5);
+    // no controller-made high-frequency torque: what the 10 Hz low-pass removes is small
+    let ripple = sim["torque_ripple_rms"].as_f64().unwrap();
+    assert!(ripple < 0.01 * want.abs() * 5.0, "ripple {ripple} N m");
     assert!(sim["steady"]["speed_error_max"].as_f64().unwrap() < 0.3);
     assert!(sim["design"][0]["gains"]["roll"].as_f64().unwrap() > 0.0);
 }

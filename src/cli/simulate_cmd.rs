@@ -486,6 +486,15 @@ fn report(args: &SimulateArgs, run: &Run) {
         "steer_torque_min": torque.iter().copied().fold(f64::INFINITY, f64::min),
         "steer_torque_max": torque.iter().copied().fold(f64::NEG_INFINITY, f64::max),
     });
+    // what the low-pass takes out of the torque: the controller-made high frequencies
+    let filtered = h.channel("steer_torque_filtered").expect("a channel");
+    let ripple = (torque
+        .iter()
+        .zip(&filtered)
+        .map(|(r, f)| (r - f).powi(2))
+        .sum::<f64>()
+        / torque.len().max(1) as f64)
+        .sqrt();
     let steady = run
         .ridden
         .as_ref()
@@ -502,6 +511,7 @@ fn report(args: &SimulateArgs, run: &Run) {
             "samples": h.samples.len(),
             "stopped": h.stopped,
             "peak": {"roll_deg": roll_peak, "steer_deg": steer_peak, "steer_torque": torque_peak},
+            "torque_ripple_rms": ripple,
             "final": {"time": t_last, "speed": speed_last, "roll_deg": roll_last, "steer_deg": steer_last, "y": y_last},
         });
         if let Some((design, limited)) = &run.ridden {
@@ -524,6 +534,10 @@ fn report(args: &SimulateArgs, run: &Run) {
                 .map_or(String::new(), |w| format!(" (stopped: {w})"))
         );
         say!("peak |roll| {roll_peak:.4} deg, |steer| {steer_peak:.4} deg, |steer torque| {torque_peak:.3} N m");
+        say!(
+            "steer torque above the {} Hz low-pass (raw − filtered): RMS {ripple:.4} N m",
+            args.cutoff
+        );
         say!(
             "at the end: speed {speed_last:.4} m/s, roll {roll_last:.4} deg, steer \
              {steer_last:.4} deg, y {y_last:.4} m"

@@ -182,7 +182,7 @@ impl SpeedTarget {
 }
 
 /// Number of intervals of the window the planned curvature is averaged over.
-const PLAN_POINTS: usize = 8;
+const PLAN_POINTS: usize = 32;
 
 /// Number of the rider's states: ∫ speed error, ∫ roll error, lagged target roll, filtered
 /// roll rate, distance travelled (m; where on the path it is, [`Path::error_after`]).
