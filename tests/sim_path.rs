@@ -73,3 +73,27 @@ fn angle_differences_wrap() {
     assert!(close(angle_difference(PI - 0.1, -PI + 0.1), -0.2));
     assert!(close(angle_difference(-PI + 0.1, PI - 0.1), 0.2));
 }
+
+#[test]
+fn the_mean_curvature_ahead_ramps_into_a_circle_and_through_a_lane_change() {
+    let circle = Path::Circle {
+        lead_in: 10.0,
+        radius: 20.0,
+    };
+    // half the 10 m window past the lead-in's end: half the circle's curvature
+    assert!((circle.mean_curvature_ahead(5.0, 0.0, 5.0, 10.0) - 0.5 / 20.0).abs() < 1e-12);
+    assert_eq!(circle.mean_curvature_ahead(-20.0, 0.0, 0.0, 10.0), 0.0);
+    // on the circle, well into it: its curvature whatever the window
+    assert!((circle.mean_curvature_ahead(30.0, 20.0, 60.0, 10.0) - 1.0 / 20.0).abs() < 1e-12);
+    let lane = Path::LaneChange {
+        start: 10.0,
+        length: 40.0,
+        offset: 3.5,
+    };
+    // over the first half of the move: the slope at its middle over the half length
+    let half = lane.mean_curvature_ahead(10.0, 0.0, 10.0, 20.0);
+    let slope_mid = 3.5 * 0.5 * std::f64::consts::PI / 40.0;
+    assert!((half - slope_mid / 20.0).abs() < 1e-12, "{half}");
+    // over the whole move it turns back: mean zero
+    assert!(lane.mean_curvature_ahead(10.0, 0.0, 10.0, 40.0).abs() < 1e-12);
+}

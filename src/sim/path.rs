@@ -55,6 +55,38 @@ impl Path {
         }
     }
 
+    /// The mean curvature (1/m) of the path over the `window` m ahead of the point (`x`, `y`)
+    /// of a machine that has travelled `travelled` m, the distance along the path taken as
+    /// the distance along x before a circle and in a lane change (exact where the machine is
+    /// on the path, and for the lane change to the small-slope approximation κ ≈ y'').
+    pub fn mean_curvature_ahead(&self, x: f64, y: f64, travelled: f64, window: f64) -> f64 {
+        match *self {
+            Path::Straight => 0.0,
+            Path::Circle { lead_in, radius } => {
+                let here = self.error_after(x, y, travelled);
+                if here.curvature != 0.0 || window <= 0.0 {
+                    return here.curvature;
+                }
+                // on the lead-in: the part of the window past its end is on the circle
+                ((x + window - lead_in).clamp(0.0, window) / window) / radius
+            }
+            Path::LaneChange {
+                start,
+                length,
+                offset,
+            } => {
+                if window <= 0.0 {
+                    return self.error_at(x, y).curvature;
+                }
+                let slope = |x: f64| {
+                    let xi = ((x - start) / length).clamp(0.0, 1.0);
+                    offset * 0.5 * PI / length * (PI * xi).sin()
+                };
+                (slope(x + window) - slope(x)) / window
+            }
+        }
+    }
+
     /// The path relative to the point (`x`, `y`).
     pub fn error_at(&self, x: f64, y: f64) -> PathError {
         let straight = PathError {

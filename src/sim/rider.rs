@@ -13,8 +13,9 @@
 //!   lateral error the point L ahead would have if the machine went on straight relative to
 //!   the path;
 //! - κ: the planned curvature, the path's averaged over the window from here to
-//!   2·V·`feed_forward_time` ahead along the arc of the nearest point's curvature (1/m): a
-//!   step in curvature, a circle's entry, becomes a ramp centred V·`feed_forward_time` ahead;
+//!   2·V·T_plan ahead along it (1/m; [`Path::mean_curvature_ahead`], T_plan ≥
+//!   `feed_forward_time`): a step in curvature, a circle's entry, becomes a ramp centred
+//!   V·T_plan ahead;
 //! - target roll φ_t = φ_ff(V_t, κ) − K_e·e (rad), limited to ±`max_roll_deg`, then lagged
 //!   by a first-order filter of time constant `target_roll_lag` (the rider's state z_t);
 //! - steer torque τ = τ_ff(V_t, κ) + K_φ·(z_t − φ) + (K_φ/T_i)·∫(z_t − φ) dt − K_p·z_p with
@@ -181,9 +182,6 @@ impl SpeedTarget {
     }
 }
 
-/// Number of intervals of the window the planned curvature is averaged over.
-const PLAN_POINTS: usize = 32;
-
 /// Number of the rider's states: ∫ speed error, ∫ roll error, lagged target roll, filtered
 /// roll rate, distance travelled (m; where on the path it is, [`Path::error_after`]).
 pub const STATES: usize = 5;
@@ -263,24 +261,12 @@ impl PreviewRider {
         let (px, py) = (x[v.x], x[v.y]);
         let travelled = z[4];
         let near = self.path.error_after(px, py, travelled);
-        let (sin, cos) = x[v.yaw].sin_cos();
         // the curvature the rider plans for: the path's, averaged over the window from here to
-        // 2·V·feed_forward_time ahead (along the arc of the nearest point's curvature) — a
-        // step in curvature (a circle's entry) becomes a ramp the lean can follow
+        // 2·V·plan_time ahead — a step in curvature (a circle's entry) becomes a ramp the lean
+        // can follow
         let gains = self.gains.at(speed, 0.0);
         let window = 2.0 * speed.max(1.0) * gains.plan_time;
-        let planned = (0..=PLAN_POINTS)
-            .map(|k| {
-                let (forward, left) = arc(near.curvature, window * k as f64 / PLAN_POINTS as f64);
-                let ahead = self.path.error_after(
-                    px + forward * cos - left * sin,
-                    py + forward * sin + left * cos,
-                    travelled + window * k as f64 / PLAN_POINTS as f64,
-                );
-                ahead.curvature
-            })
-            .sum::<f64>()
-            / (PLAN_POINTS + 1) as f64;
+        let planned = self.path.mean_curvature_ahead(px, py, travelled, window);
         let (ff, sideslip) = self
             .feed_forward
             .as_ref()
@@ -345,17 +331,6 @@ impl PreviewRider {
             torque_limited,
         };
         (inputs, intent)
-    }
-}
-
-/// The point `length` (m) along an arc of curvature `kappa` (1/m, + left) from the origin
-/// heading along x: (forward, left) in m.
-fn arc(kappa: f64, length: f64) -> (f64, f64) {
-    let turn = kappa * length;
-    if turn.abs() < 1e-6 {
-        (length, 0.5 * kappa * length * length)
-    } else {
-        (turn.sin() / kappa, (1.0 - turn.cos()) / kappa)
     }
 }
 
