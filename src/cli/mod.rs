@@ -13,6 +13,7 @@ mod output;
 mod sensitivities;
 mod simulate_cmd;
 mod speeds;
+mod study_cmd;
 mod sweep_cmd;
 mod synth_cmd;
 mod threads;
@@ -90,10 +91,14 @@ enum Command {
     Diagnose(diagnose_cmd::DiagnoseArgs),
     /// Fit one effect to the measurements and write the vehicle file with it.
     Fit(diagnose_cmd::FitArgs),
-    /// The motorcycle in time: the free response to a steer-torque pulse (CSV, figures).
+    /// The motorcycle in time: the PID + preview rider on circles and lane changes, slow
+    /// accelerations on a circle, the free response to a steer-torque pulse (CSV, figures).
     Simulate(simulate_cmd::SimulateArgs),
     /// Damped modes from a recorded free decay (time-history CSV) as a modal measurement file.
     Identify(identify_cmd::IdentifyArgs),
+    /// A study: one analysis over variants of a vehicle, with figures, summary.md and a
+    /// self-contained report.html (docs/studies.md).
+    Study(study_cmd::StudyArgs),
 }
 
 /// Runs the parsed command line.
@@ -111,5 +116,6 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Fit(args) => diagnose_cmd::run_fit(args),
         Command::Simulate(args) => simulate_cmd::run(args),
         Command::Identify(args) => identify_cmd::run(args),
+        Command::Study(args) => study_cmd::run(args),
     }
 }

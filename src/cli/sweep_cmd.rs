@@ -70,8 +70,9 @@ struct Run {
 }
 
 /// The sweep as a [`SpeedModelTask`].
-struct SweepTask<'a> {
-    speeds: &'a [f64],
+pub(super) struct SweepTask<'a> {
+    /// The speeds (m/s).
+    pub speeds: &'a [f64],
 }
 
 impl SpeedModelTask for SweepTask<'_> {
@@ -265,20 +266,26 @@ fn write_csv(runs: &[Run], turning: bool, w: &mut dyn Write) -> anyhow::Result<(
         } else {
             String::new()
         };
-        for p in &run.sweep.points {
-            for r in &p.roots {
-                writeln!(
-                    w,
-                    "{lead}{},{},{},{},{},{},{}",
-                    p.speed,
-                    r.name,
-                    r.value.re,
-                    r.value.im,
-                    r.frequency_hz,
-                    r.damping_ratio,
-                    r.branch
-                )?;
-            }
+        write_rows(&run.sweep, &lead, w)?;
+    }
+    Ok(())
+}
+
+/// The sweep's CSV without a turn column (header and rows), as `wobble sweep --csv` writes it.
+pub(super) fn write_points(sweep: &Sweep, lead: &str, w: &mut dyn Write) -> anyhow::Result<()> {
+    writeln!(w, "speed,mode,real,imag,frequency_hz,damping_ratio,branch")?;
+    write_rows(sweep, lead, w)
+}
+
+/// One CSV row per root of `sweep`, each after `lead`.
+fn write_rows(sweep: &Sweep, lead: &str, w: &mut dyn Write) -> anyhow::Result<()> {
+    for p in &sweep.points {
+        for r in &p.roots {
+            writeln!(
+                w,
+                "{lead}{},{},{},{},{},{},{}",
+                p.speed, r.name, r.value.re, r.value.im, r.frequency_hz, r.damping_ratio, r.branch
+            )?;
         }
     }
     Ok(())

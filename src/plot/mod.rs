@@ -50,7 +50,7 @@ pub use render::{render, render_stack};
 pub use simulation::{write_accel_figure, write_simulation_figures};
 pub use sweep::{write_tracked_sweep, write_turn_comparison};
 pub use tyre::{tyre_figures, TyreInfo};
-pub use variants::{variant_panels, write_variants};
+pub use variants::{mode_real_parts, variant_panels, write_variants};
 
 /// Why a figure could not be made or written. Every variant names the file (or directory)
 /// concerned, except [`PlotError::NoModes`], which is raised before any file is named.
