@@ -20,6 +20,7 @@ mod threads;
 mod trim_cmd;
 mod turn_args;
 mod tyre_cmd;
+mod tyre_compare;
 mod vehicle_analysis;
 
 use clap::{Parser, Subcommand};

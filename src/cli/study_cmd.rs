@@ -249,7 +249,15 @@ pub fn run(args: StudyArgs) -> Result<(), Failure> {
     )
     .map_err(Failure::analysis)?;
     let table = critical_table(&labelled, &modes);
-    let summary = summary_markdown(&file.name, &file.vehicle, &file.speeds, &table, &modes);
+    let moved = what_moved(&labelled, &modes);
+    let summary = summary_markdown(
+        &file.name,
+        &file.vehicle,
+        &file.speeds,
+        &table,
+        &moved,
+        &modes,
+    );
     Output::File(dir.join("summary.md"))
         .write(|w| Ok(w.write_all(summary.as_bytes())?))
         .map_err(Failure::analysis)?;
@@ -302,13 +310,20 @@ fn critical_table(variants: &[(String, &Sweep)], modes: &[ModeName]) -> Vec<(Str
                     if !crossings.is_empty() {
                         return crossings.join(", ");
                     }
-                    let reals = wobble::plot::mode_real_parts(s, m);
-                    if reals.is_empty() {
-                        "—".into()
-                    } else if reals.iter().all(|(_, re)| *re < 0.0) {
-                        "stable throughout".into()
-                    } else {
-                        "unstable throughout".into()
+                    let reals = finite_real_parts(s, m);
+                    let unstable: Vec<&(f64, f64)> =
+                        reals.iter().filter(|(_, re)| *re >= 0.0).collect();
+                    match (reals.is_empty(), unstable.first(), unstable.last()) {
+                        (true, _, _) => "—".into(),
+                        (false, None, _) => "stable throughout".into(),
+                        _ if unstable.len() == reals.len() => "unstable throughout".into(),
+                        (false, Some(a), Some(b)) => format!(
+                            "unstable at {:.2}–{:.2} m/s (Re λ up to {:.3} 1/s)",
+                            a.0,
+                            b.0,
+                            unstable.iter().map(|p| p.1).fold(0.0, f64::max)
+                        ),
+                        _ => unreachable!("a first implies a last"),
                     }
                 })
                 .collect();
@@ -322,6 +337,7 @@ fn summary_markdown(
     vehicle: &Path,
     speeds: &str,
     table: &[(String, Vec<String>)],
+    moved: &[String],
     modes: &[ModeName],
 ) -> String {
     let mut s = String::new();
@@ -339,48 +355,68 @@ fn summary_markdown(
         let _ = writeln!(s, "| {label} | {} |", cells.join(" | "));
     }
     let _ = writeln!(s, "\nWhat moved:\n");
-    for line in what_moved(table, modes) {
+    for line in moved {
         let _ = writeln!(s, "- {line}");
     }
     s
 }
 
-/// Per mode, how its first onset of instability moves across the variants, in words.
-fn what_moved(table: &[(String, Vec<String>)], modes: &[ModeName]) -> Vec<String> {
+/// Per mode, how its critical speeds move across the variants, in words: for each kind of
+/// crossing (onset of instability, return to stability) the lowest and highest speed and their
+/// variants, and the variants unstable throughout the range.
+fn what_moved(variants: &[(String, &Sweep)], modes: &[ModeName]) -> Vec<String> {
     modes
         .iter()
-        .enumerate()
-        .map(|(k, m)| {
-            let onsets: Vec<(f64, &str)> = table
-                .iter()
-                .filter_map(|(label, cells)| {
-                    let cell = &cells[k];
-                    let at = cell.find("unstable above ")? + "unstable above ".len();
-                    let v: f64 = cell[at..].split(' ').next()?.parse().ok()?;
-                    Some((v, label.as_str()))
-                })
-                .collect();
-            let never = table.len() - onsets.len();
-            match (
-                onsets.iter().min_by(|a, b| a.0.total_cmp(&b.0)),
-                onsets.iter().max_by(|a, b| a.0.total_cmp(&b.0)),
-            ) {
-                (Some(lo), Some(hi)) => format!(
-                    "{}: unstable from {:.2} m/s ({}) to {:.2} m/s ({}); {never} of {} variants never \
-                     unstable in the range",
-                    m.as_str(),
-                    lo.0,
-                    lo.1,
-                    hi.0,
-                    hi.1,
-                    table.len()
-                ),
-                _ => format!(
-                    "{}: no variant becomes unstable in the range",
-                    m.as_str()
-                ),
+        .map(|&m| {
+            let mut parts = Vec::new();
+            for (unstable_above, words) in [(true, "turns unstable"), (false, "turns stable")] {
+                let at: Vec<(f64, &str)> = variants
+                    .iter()
+                    .filter_map(|(label, s)| {
+                        s.critical
+                            .iter()
+                            .find(|c| c.mode == m && c.unstable_above == unstable_above)
+                            .map(|c| (c.speed, label.as_str()))
+                    })
+                    .collect();
+                let lo = at.iter().min_by(|a, b| a.0.total_cmp(&b.0));
+                let hi = at.iter().max_by(|a, b| a.0.total_cmp(&b.0));
+                if let (Some(lo), Some(hi)) = (lo, hi) {
+                    parts.push(format!(
+                        "{words} at {:.2} m/s ({}) to {:.2} m/s ({}) in {} of {} variants",
+                        lo.0,
+                        lo.1,
+                        hi.0,
+                        hi.1,
+                        at.len(),
+                        variants.len()
+                    ));
+                }
             }
+            let throughout: Vec<&str> = variants
+                .iter()
+                .filter(|(_, s)| {
+                    let reals = finite_real_parts(s, m);
+                    !reals.is_empty() && reals.iter().all(|(_, re)| *re >= 0.0)
+                })
+                .map(|(label, _)| label.as_str())
+                .collect();
+            if !throughout.is_empty() {
+                parts.push(format!("unstable throughout in {}", throughout.join(", ")));
+            }
+            if parts.is_empty() {
+                parts.push("no change of stability in the range in any variant".into());
+            }
+            format!("{}: {}", m.as_str(), parts.join("; "))
         })
+        .collect()
+}
+
+/// (speed, Re λ) of `mode` where a root carries the name (the figure's gaps left out).
+fn finite_real_parts(sweep: &Sweep, mode: ModeName) -> Vec<(f64, f64)> {
+    wobble::plot::mode_real_parts(sweep, mode)
+        .into_iter()
+        .filter(|(_, re)| re.is_finite())
         .collect()
 }
 

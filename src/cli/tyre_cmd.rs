@@ -22,7 +22,12 @@ use super::{batch, Failure};
 #[command(allow_negative_numbers = true)]
 pub struct TyreArgs {
     /// Tyre property file (.tir): MF 5.2/PAC2002, MF 6.1, MF 6.2 or motorcycle (PAC-MC).
-    file: PathBuf,
+    /// Several files: compared side by side at the same loads (`--loads`, `--plot`, `--json`).
+    #[arg(required = true, num_args = 1..)]
+    files: Vec<PathBuf>,
+    /// Loads of a comparison (N, comma list) [default: 0.5, 1, 1.5 × the first file's FNOMIN].
+    #[arg(long, value_delimiter = ',')]
+    loads: Vec<f64>,
     /// Vertical load Fz (N) [default: the file's FNOMIN].
     #[arg(long)]
     fz: Option<f64>,
@@ -110,7 +115,21 @@ impl Evaluator<'_> {
 
 /// Runs `wobble tyre`.
 pub fn run(args: TyreArgs) -> Result<(), Failure> {
-    let tyre = Tyre::read(&args.file).map_err(Failure::input)?;
+    if args.files.len() > 1 {
+        if args.points.is_some() || args.info || args.fz.is_some() {
+            return Err(Failure::input(anyhow!(
+                "several files are compared (--loads, --plot, --json); --points, --info and \
+                 single-point options take one file"
+            )));
+        }
+        return super::tyre_compare::run(&args.files, &args.loads, args.plot.as_deref(), args.json);
+    }
+    if !args.loads.is_empty() {
+        return Err(Failure::input(anyhow!(
+            "--loads goes with several files (a comparison); one file takes --fz"
+        )));
+    }
+    let tyre = Tyre::read(&args.files[0]).map_err(Failure::input)?;
     for w in tyre.props.load_warnings() {
         eprintln!("warning: {}: {w}", tyre.path.display());
     }
