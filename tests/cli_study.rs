@@ -95,7 +95,7 @@ fn a_sweep_study_writes_csv_summary_and_report_that_agree_with_sweep() {
 #[test]
 fn bad_study_files_are_input_errors_and_write_nothing() {
     for (name, body, says) in [
-        ("kind", "speeds = \"10:20:5\"\n[[variant]]\nname = \"a\"\n", ""),
+        ("kind", "speeds = \"10:20:5\"\n[[variant]]\nname = \"a\"\n", "kind = \"simulate\""),
         ("key", "speeds = \"10:20:5\"\ncolour = 1\n[[variant]]\nname = \"a\"\n", "colour"),
         ("set", "speeds = \"10:20:5\"\n[[variant]]\nname = \"a\"\nset = { \"bodies.rider.mass\" = -5 }\n", "bodies.rider.mass"),
         ("speeds", "speeds = \"fast\"\n[[variant]]\nname = \"a\"\n", "speeds"),
@@ -105,8 +105,8 @@ fn bad_study_files_are_input_errors_and_write_nothing() {
         let out = dir.join("out");
         let mut file = study(&dir, body);
         if name == "kind" {
-            let text = std::fs::read_to_string(&file).unwrap().replace("\"sweep\"", "\"corner\"");
-            file = dir.join("corner.toml").display().to_string();
+            let text = std::fs::read_to_string(&file).unwrap().replace("\"sweep\"", "\"simulate\"");
+            file = dir.join("simulate.toml").display().to_string();
             std::fs::write(&file, text).unwrap();
         }
         let run = wobble(&["study", &file, "--out", &out.display().to_string()]);
@@ -116,4 +116,51 @@ fn bad_study_files_are_input_errors_and_write_nothing() {
         let written = std::fs::read_dir(&out).map(|d| d.count()).unwrap_or(0);
         assert_eq!(written, 0, "{name}: wrote files");
     }
+}
+
+#[test]
+fn a_corner_study_reports_the_torque_wobble_corner_gives() {
+    let dir = scratch("cli_study", "corner");
+    let out = dir.join("out");
+    let file = study(
+        &dir,
+        "speeds = \"8:12:1\"\nradius = [50.0]\nreport_speeds = [10.0, 10.5]\n\n[[variant]]\n\
+         name = \"stock\"\n\n[[variant]]\nname = \"heavy rider\"\nset = { \"bodies.rider.mass\" = 95.0 }\n",
+    );
+    let text_now = std::fs::read_to_string(&file)
+        .unwrap()
+        .replace("kind = \"sweep\"", "kind = \"corner\"");
+    std::fs::write(&file, text_now).unwrap();
+    let run = wobble(&["study", &file, "--out", &out.display().to_string()]);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
+    let corner = wobble(&[
+        "corner",
+        "vehicles/light-motorcycle.toml",
+        "--speeds",
+        "10,11",
+        "--radius",
+        "50",
+        "--json",
+    ]);
+    assert_eq!(corner.status.code(), Some(0), "{}", text(&corner.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&corner.stdout).unwrap();
+    let turns = json["families"][0]["turns"].as_array().unwrap();
+    let at10 = turns[0]["steer_torque"].as_f64().unwrap();
+    let at11 = turns[1]["steer_torque"].as_f64().unwrap();
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    let row = summary
+        .lines()
+        .find(|l| l.starts_with("| stock |"))
+        .unwrap();
+    // 10 m/s is a solved speed; 10.5 lies between the solved 10 and 11 m/s
+    assert!(row.contains(&format!("| {at10:.3} |")), "{row} vs {at10}");
+    assert!(
+        row.contains(&format!("| {:.3} |", 0.5 * (at10 + at11))),
+        "{row}"
+    );
+    assert!(summary.contains("| heavy rider |") && summary.contains("What changed most"));
+    assert!(out.join("stock.csv").is_file() && out.join("steer-torque.png").is_file());
+    assert!(std::fs::read_to_string(out.join("report.html"))
+        .unwrap()
+        .contains("<svg"));
 }

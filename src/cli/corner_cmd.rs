@@ -204,7 +204,8 @@ fn reached(f: &TurnFamily) -> String {
     })
 }
 
-fn write_csv(families: &[TurnFamily], w: &mut dyn Write) -> anyhow::Result<()> {
+/// The CSV of `families` (the columns of [`COLUMNS`]).
+pub(super) fn write_csv(families: &[TurnFamily], w: &mut dyn Write) -> anyhow::Result<()> {
     writeln!(w, "{}", COLUMNS.join(","))?;
     let mut buffer = ryu::Buffer::new();
     for f in families {

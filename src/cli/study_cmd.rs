@@ -40,14 +40,21 @@ pub struct StudyArgs {
 struct StudyFile {
     /// Title.
     name: String,
-    /// `sweep` (the only kind so far).
+    /// `sweep` or `corner`.
     kind: String,
     /// The vehicle file, relative to the study file.
     vehicle: PathBuf,
     /// `START:STOP:STEP` or a list, m/s.
     speeds: String,
-    /// Modes to draw (default weave, wobble, capsize).
+    /// Modes to draw (default weave, wobble, capsize; `sweep`).
     modes: Option<Vec<String>>,
+    /// Path radii of a `corner` study (m; > 0 left).
+    radius: Option<Vec<f64>>,
+    /// Lean angles of a `corner` study (deg; > 0 into a left turn).
+    lean_deg: Option<Vec<f64>>,
+    /// Speeds the `corner` summary reports the steer torque at (m/s; default three across
+    /// the range).
+    report_speeds: Option<Vec<f64>>,
     /// Output directory, relative to the current directory.
     out: Option<PathBuf>,
     /// The variants.
@@ -83,7 +90,8 @@ fn expand(tables: &[VariantTable]) -> Result<Vec<Variant>, String> {
                 toml::Value::Array(items) => items.iter().collect(),
                 other => vec![other],
             };
-            let grid = matches!(value, toml::Value::Array(_));
+            // a grid of one value (a curve written [[...]]) needs no label
+            let grid = matches!(value, toml::Value::Array(items) if items.len() > 1);
             let mut next = Vec::new();
             for (sets, labels) in &partial {
                 for v in &values {
@@ -137,10 +145,10 @@ pub fn run(args: StudyArgs) -> Result<(), Failure> {
         .map_err(Failure::input)?;
     let file: StudyFile = toml::from_str(&text)
         .map_err(|e| Failure::input(anyhow!("{}: {e}", args.study.display())))?;
-    if file.kind != "sweep" {
+    if file.kind != "sweep" && file.kind != "corner" {
         return Err(Failure::input(anyhow!(
-            "{}: kind = \"{}\": this version runs `sweep` studies (corner, simulate, tyre, \
-             compare and diagnose studies are not in yet)",
+            "{}: kind = \"{}\": this version runs `sweep` and `corner` studies (simulate, \
+             tyre, compare and diagnose studies are not in yet)",
             args.study.display(),
             file.kind
         )));
@@ -211,6 +219,16 @@ pub fn run(args: StudyArgs) -> Result<(), Failure> {
     } else {
         indicatif::ProgressBar::hidden()
     };
+    if file.kind == "corner" {
+        let study = CornerStudy {
+            file: &file,
+            study: &args.study,
+            text: &text,
+            dir: &dir,
+            speeds: &speeds.0,
+        };
+        return study.run(&variants, &loaded, &bar);
+    }
     let sweeps: Vec<Sweep> = loaded
         .par_iter()
         .map(|l| {
@@ -459,4 +477,221 @@ fn report_html(name: &str, table: &str, svg: &str, study: &str) -> String {
         title = escape(name),
         study = escape(study),
     )
+}
+
+/// A `corner` study: steady turns over speed per variant, at the study's radii or leans.
+struct CornerStudy<'a> {
+    file: &'a StudyFile,
+    study: &'a Path,
+    text: &'a str,
+    dir: &'a Path,
+    speeds: &'a [f64],
+}
+
+impl CornerStudy<'_> {
+    fn run(
+        &self,
+        variants: &[Variant],
+        loaded: &[super::vehicle_analysis::Loaded],
+        bar: &indicatif::ProgressBar,
+    ) -> Result<(), Failure> {
+        use super::turn_args::describe;
+        use super::vehicle_analysis::Vehicle;
+        use wobble::analysis::cornering::{turn_families, Turn, TurnFamily};
+        let f = self.file;
+        let mut turns: Vec<Turn> = f
+            .radius
+            .iter()
+            .flatten()
+            .map(|r| Turn::Radius(*r))
+            .collect();
+        turns.extend(
+            f.lean_deg
+                .iter()
+                .flatten()
+                .map(|d| Turn::Roll(-d.to_radians())),
+        );
+        if turns.is_empty() {
+            return Err(Failure::input(anyhow!(
+                "{}: a corner study needs `radius = [...]` (m) or `lean_deg = [...]` (deg)",
+                self.study.display()
+            )));
+        }
+        let models = loaded
+            .iter()
+            .zip(variants)
+            .map(|(l, v)| match &l.vehicle {
+                Vehicle::Motorcycle(m) => Ok(m.as_ref()),
+                Vehicle::Bicycle(_) => Err(Failure::input(anyhow!(
+                    "variant `{}`: a benchmark bicycle; corner studies need a motorcycle file",
+                    v.label
+                ))),
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let families: Vec<Vec<TurnFamily>> = models
+            .par_iter()
+            .map(|m| {
+                let fam = turn_families(m, &turns, self.speeds);
+                bar.inc(1);
+                fam
+            })
+            .collect();
+        bar.finish_and_clear();
+        let (lo, hi) = (self.speeds[0], self.speeds[self.speeds.len() - 1]);
+        let report_speeds = f
+            .report_speeds
+            .clone()
+            .unwrap_or_else(|| vec![lo, 0.5 * (lo + hi), hi]);
+        for (v, fams) in variants.iter().zip(&families) {
+            Output::File(self.dir.join(format!("{}.csv", slug(&v.label))))
+                .write(|w| super::corner_cmd::write_csv(fams, w))
+                .map_err(Failure::analysis)?;
+            for fam in fams {
+                if let Some(stop) = &fam.stopped {
+                    eprintln!(
+                        "warning: variant `{}`, {}: the curve stops: {}",
+                        v.label,
+                        describe(Some(fam.turn)),
+                        stop.error
+                    );
+                }
+            }
+        }
+        // the torque at a speed: the solved turn there, else linear between its neighbours
+        let torque_at = |fam: &TurnFamily, v: f64| -> Option<f64> {
+            let t = &fam.turns;
+            let k = t.partition_point(|x| x.speed < v - 1e-9);
+            let exact = t.get(k).filter(|x| (x.speed - v).abs() <= 1e-9);
+            if let Some(x) = exact {
+                return Some(x.steer_torque);
+            }
+            let (a, b) = (t.get(k.checked_sub(1)?)?, t.get(k)?);
+            let w = (v - a.speed) / (b.speed - a.speed);
+            Some(a.steer_torque + w * (b.steer_torque - a.steer_torque))
+        };
+        let mut md = String::new();
+        let _ = writeln!(md, "# {}\n", f.name);
+        let _ = writeln!(
+            md,
+            "Steady turns of `{}` at {} m/s, {} variants: steer torque (N m; < 0 in a left turn \
+             is counter-steering).\n",
+            f.vehicle.display(),
+            f.speeds,
+            variants.len()
+        );
+        let mut head = vec!["variant".to_string()];
+        for t in &turns {
+            for v in &report_speeds {
+                head.push(format!("{} at {v} m/s", describe(Some(*t))));
+            }
+        }
+        let _ = writeln!(md, "| {} |", head.join(" | "));
+        let _ = writeln!(md, "|{}", "---|".repeat(head.len()));
+        let mut rows: Vec<(String, Vec<String>)> = Vec::new();
+        for (v, fams) in variants.iter().zip(&families) {
+            let cells: Vec<String> = fams
+                .iter()
+                .flat_map(|fam| {
+                    report_speeds.iter().map(move |s| {
+                        torque_at(fam, *s)
+                            .map_or("— (no steady turn)".into(), |x| format!("{x:.3}"))
+                    })
+                })
+                .collect();
+            let _ = writeln!(md, "| {} | {} |", v.label, cells.join(" | "));
+            rows.push((v.label.clone(), cells));
+        }
+        let _ = writeln!(md, "\nWhat changed most:\n");
+        for (k, t) in turns.iter().enumerate() {
+            for s in &report_speeds {
+                let values: Vec<(f64, &str)> = families
+                    .iter()
+                    .zip(variants)
+                    .filter_map(|(fams, v)| torque_at(&fams[k], *s).map(|x| (x, v.label.as_str())))
+                    .collect();
+                let lo = values.iter().min_by(|a, b| a.0.total_cmp(&b.0));
+                let hi = values.iter().max_by(|a, b| a.0.total_cmp(&b.0));
+                if let (Some(lo), Some(hi)) = (lo, hi) {
+                    let _ = writeln!(
+                        md,
+                        "- {} at {s} m/s: {:.3} N m ({}) to {:.3} N m ({}), a spread of {:.3} N m",
+                        describe(Some(*t)),
+                        lo.0,
+                        lo.1,
+                        hi.0,
+                        hi.1,
+                        hi.0 - lo.0
+                    );
+                }
+            }
+        }
+        Output::File(self.dir.join("summary.md"))
+            .write(|w| Ok(w.write_all(md.as_bytes())?))
+            .map_err(Failure::analysis)?;
+        let curves: Vec<wobble::plot::CorneringCurve> = variants
+            .iter()
+            .zip(&families)
+            .flat_map(|(v, fams)| {
+                fams.iter()
+                    .filter(|fam| !fam.turns.is_empty())
+                    .map(move |fam| wobble::plot::CorneringCurve {
+                        label: format!("{}, {}", v.label, describe(Some(fam.turn))),
+                        points: fam
+                            .turns
+                            .iter()
+                            .map(|t| wobble::plot::CorneringPoint {
+                                speed: t.speed,
+                                steer_torque: t.steer_torque,
+                                roll_deg: t.roll.to_degrees(),
+                                steer_deg: t.steer.to_degrees(),
+                            })
+                            .collect(),
+                    })
+            })
+            .collect();
+        let mut svg = String::new();
+        let mut figures = 0;
+        for (stem, fig) in wobble::plot::cornering_figures(&f.name, "per variant", &curves) {
+            let written = wobble::plot::render(&fig, self.dir, &stem).map_err(Failure::analysis)?;
+            figures += written.len();
+            if stem == "steer-torque" {
+                if let Some(p) = written
+                    .iter()
+                    .find(|p| p.extension().is_some_and(|e| e == "svg"))
+                {
+                    svg = std::fs::read_to_string(p)
+                        .map_err(|e| Failure::analysis(anyhow!("reading {}: {e}", p.display())))?;
+                }
+            }
+        }
+        let mut table = String::from("<table><tr>");
+        for h in &head {
+            let _ = write!(table, "<th>{}</th>", escape(h));
+        }
+        table.push_str("</tr>");
+        for (label, cells) in &rows {
+            let _ = write!(table, "<tr><td>{}</td>", escape(label));
+            for c in cells {
+                let _ = write!(table, "<td>{}</td>", escape(c));
+            }
+            table.push_str("</tr>");
+        }
+        table.push_str("</table>");
+        let html = report_html(&f.name, &table, &svg, self.text)
+            .replace("<h2>Critical speeds</h2>", "<h2>Steer torque (N m)</h2>")
+            .replace(
+                "<h2>Real parts over speed</h2>",
+                "<h2>Steer torque over speed</h2>",
+            );
+        Output::File(self.dir.join("report.html"))
+            .write(|w| Ok(w.write_all(html.as_bytes())?))
+            .map_err(Failure::analysis)?;
+        say!("{md}");
+        say!(
+            "wrote {} CSV files, {figures} figure files, summary.md and report.html into {}",
+            variants.len(),
+            self.dir.display()
+        );
+        Ok(())
+    }
 }
