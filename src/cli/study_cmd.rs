@@ -48,7 +48,7 @@ struct StudyFile {
     speeds: String,
     /// Modes to draw (default weave, wobble, capsize; `sweep`).
     modes: Option<Vec<String>>,
-    /// Path radii of a `corner` study (m; > 0 left).
+    /// Path radii of a `corner` study (m; > 0 left); one, for a `sweep` about that turn.
     radius: Option<Vec<f64>>,
     /// Lean angles of a `corner` study (deg; > 0 into a left turn).
     lean_deg: Option<Vec<f64>>,
@@ -229,10 +229,31 @@ pub fn run(args: StudyArgs) -> Result<(), Failure> {
         };
         return study.run(&variants, &loaded, &bar);
     }
+    // a sweep about one steady turn, when the study names one
+    let mut turns: Vec<wobble::analysis::cornering::Turn> = file
+        .radius
+        .iter()
+        .flatten()
+        .map(|r| wobble::analysis::cornering::Turn::Radius(*r))
+        .collect();
+    turns.extend(
+        file.lean_deg
+            .iter()
+            .flatten()
+            .map(|d| wobble::analysis::cornering::Turn::Roll(-d.to_radians())),
+    );
+    if turns.len() > 1 {
+        return Err(Failure::input(anyhow!(
+            "{}: a sweep study sweeps straight running or one steady turn; {} turns given",
+            args.study.display(),
+            turns.len()
+        )));
+    }
+    let turn = turns.first().copied();
     let sweeps: Vec<Sweep> = loaded
         .par_iter()
         .map(|l| {
-            let s = l.with_speed_model(None, SweepTask { speeds: &speeds.0 });
+            let s = l.with_speed_model(turn, SweepTask { speeds: &speeds.0 });
             bar.inc(1);
             s
         })
@@ -261,7 +282,12 @@ pub fn run(args: StudyArgs) -> Result<(), Failure> {
         &dir,
         "overlay",
         &file.name,
-        &format!("{} variants of {}", variants.len(), file.vehicle.display()),
+        &format!(
+            "{} variants of {}, {}",
+            variants.len(),
+            file.vehicle.display(),
+            super::turn_args::describe(turn)
+        ),
         &labelled,
         &modes,
     )
