@@ -198,7 +198,16 @@ pub fn run(args: StudyArgs) -> Result<(), Failure> {
         .map_err(Failure::input)?;
     check_directory(&dir).map_err(Failure::input)?;
 
-    // every variant loads before any runs: a bad override is bad input, nothing written
+    // every variant loads before any runs: a bad override is bad input, nothing written; the
+    // warnings the variants share are said once
+    let warnings = std::sync::Mutex::new(Vec::<String>::new());
+    let note = |w: &str| {
+        let mut seen = warnings.lock().unwrap_or_else(|e| e.into_inner());
+        if !seen.iter().any(|s| s == w) {
+            eprintln!("warning: {w}");
+            seen.push(w.to_string());
+        }
+    };
     let loaded = variants
         .iter()
         .map(|v| {
@@ -207,7 +216,7 @@ pub fn run(args: StudyArgs) -> Result<(), Failure> {
                 set: v.set.clone(),
                 json: false,
             }
-            .load()
+            .load_with(&note)
             .map_err(|f| Failure {
                 error: f.error.context(format!("variant `{}`", v.label)),
                 code: f.code,

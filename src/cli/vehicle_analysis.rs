@@ -47,7 +47,12 @@ pub struct VehicleArgs {
 impl VehicleArgs {
     /// Loads the vehicle with the overrides; bad files are input failures.
     pub fn load(&self) -> Result<Loaded, Failure> {
-        load_vehicle(&self.vehicle, &self.set)
+        self.load_with(&|w| eprintln!("warning: {w}"))
+    }
+
+    /// As [`VehicleArgs::load`], handing each warning to `warn` instead of printing it.
+    pub fn load_with(&self, warn: &dyn Fn(&str)) -> Result<Loaded, Failure> {
+        load_vehicle(&self.vehicle, &self.set, warn)
     }
 
     /// Loads the vehicle, which must be a motorcycle (`command` names the command for the
@@ -98,16 +103,13 @@ pub struct Loaded {
 }
 
 /// Loads `path` with the `--set` overrides; bad files are input failures.
-fn load_vehicle(path: &Path, set: &[String]) -> Result<Loaded, Failure> {
+fn load_vehicle(path: &Path, set: &[String], warn: &dyn Fn(&str)) -> Result<Loaded, Failure> {
     let stem = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
     let loaded = load_with_warnings(path, set).map_err(Failure::input)?;
-    loaded
-        .warnings
-        .iter()
-        .for_each(|w| eprintln!("warning: {w}"));
+    loaded.warnings.iter().for_each(|w| warn(w));
     match loaded.spec {
         VehicleSpec::Motorcycle(spec) => {
             let model = MotorcycleModel::new(&spec).map_err(Failure::input)?;
