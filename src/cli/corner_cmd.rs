@@ -223,23 +223,28 @@ pub(super) fn write_csv(families: &[TurnFamily], w: &mut dyn Write) -> anyhow::R
     Ok(())
 }
 
+/// The figure curve of `family` under `label`.
+pub(super) fn curve(label: String, family: &TurnFamily) -> CorneringCurve {
+    CorneringCurve {
+        label,
+        points: family
+            .turns
+            .iter()
+            .map(|t| CorneringPoint {
+                speed: t.speed,
+                steer_torque: t.steer_torque,
+                roll_deg: t.roll.to_degrees(),
+                steer_deg: t.steer.to_degrees(),
+            })
+            .collect(),
+    }
+}
+
 fn plot(dir: &Path, vehicle: &str, families: &[TurnFamily]) -> anyhow::Result<usize> {
     let curves: Vec<CorneringCurve> = families
         .iter()
         .filter(|f| !f.turns.is_empty())
-        .map(|f| CorneringCurve {
-            label: label(f),
-            points: f
-                .turns
-                .iter()
-                .map(|t| CorneringPoint {
-                    speed: t.speed,
-                    steer_torque: t.steer_torque,
-                    roll_deg: t.roll.to_degrees(),
-                    steer_deg: t.steer.to_degrees(),
-                })
-                .collect(),
-        })
+        .map(|f| curve(label(f), f))
         .collect();
     let conditions = "steady turns; R > 0 left; roll > 0 right; steer and steer torque > 0 left";
     let mut n = 0;

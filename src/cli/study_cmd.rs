@@ -669,18 +669,9 @@ impl CornerStudy<'_> {
             .flat_map(|(v, fams)| {
                 fams.iter()
                     .filter(|fam| !fam.turns.is_empty())
-                    .map(move |fam| wobble::plot::CorneringCurve {
-                        label: format!("{}, {}", v.label, describe(Some(fam.turn))),
-                        points: fam
-                            .turns
-                            .iter()
-                            .map(|t| wobble::plot::CorneringPoint {
-                                speed: t.speed,
-                                steer_torque: t.steer_torque,
-                                roll_deg: t.roll.to_degrees(),
-                                steer_deg: t.steer.to_degrees(),
-                            })
-                            .collect(),
+                    .map(move |fam| {
+                        let label = format!("{}, {}", v.label, describe(Some(fam.turn)));
+                        super::corner_cmd::curve(label, fam)
                     })
             })
             .collect();
