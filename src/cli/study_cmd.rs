@@ -368,7 +368,10 @@ fn critical_table(variants: &[(String, &Sweep)], modes: &[ModeName]) -> Vec<(Str
                         reals.iter().filter(|(_, re)| *re >= 0.0).collect();
                     match (reals.is_empty(), unstable.first(), unstable.last()) {
                         (true, _, _) => "—".into(),
-                        (false, None, _) => "stable throughout".into(),
+                        (false, None, _) => format!(
+                            "stable throughout (Re λ ≤ {:.3} 1/s)",
+                            reals.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max)
+                        ),
                         _ if unstable.len() == reals.len() => "unstable throughout".into(),
                         (false, Some(a), Some(b)) => format!(
                             "unstable at {:.2}–{:.2} m/s (Re λ up to {:.3} 1/s)",
