@@ -331,7 +331,13 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
             (true, p) => format!("rider on {} at {} m/s", p.describe(), args.speed),
         };
         let title = format!("{}: {what}", args.vehicle.vehicle.display());
-        for path in wobble::plot::write_simulation_figures(&title, history, dir)
+        // the path to follow over the distance the run could travel (a free response has none)
+        let target = if run.ridden.is_some() {
+            path.points(1.1 * args.speed * args.duration)
+        } else {
+            Vec::new()
+        };
+        for path in wobble::plot::write_simulation_figures(&title, history, &target, dir)
             .map_err(Failure::analysis)?
         {
             eprintln!("wrote {}", path.display());

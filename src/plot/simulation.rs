@@ -14,10 +14,11 @@ use crate::sim::history::TimeHistory;
 const PANEL: (u32, u32) = (1000, 360);
 
 /// Writes `<dir>/time-history.{png,svg}` (four panels over time) and `<dir>/path.{png,svg}`
-/// (y against x, equal scales); `title` heads both.
+/// (y against x, equal scales, with the `target` path dashed when given); `title` heads both.
 pub fn write_simulation_figures(
     title: &str,
     history: &TimeHistory,
+    target: &[(f64, f64)],
     dir: &Path,
 ) -> Result<Vec<PathBuf>, PlotError> {
     let channel = |name: &str| history.channel(name).expect("a channel of the history");
@@ -43,9 +44,17 @@ pub fn write_simulation_figures(
     let mut roll = panel("Roll angle", "Roll angle (deg)");
     roll.push(Series::line("roll", over_time(channel("roll_deg"))));
     let mut written = render_stack(&[speed, torque, steer, roll], dir, "time-history")?;
-    let mut path =
-        Figure::new(format!("{title}: path"), "x (m)", "y (m, + left)").with_equal_aspect();
+    let mut path = Figure::new(format!("{title}: path"), "x (m)", "y (m, + left)")
+        .with_equal_aspect()
+        .with_legend(LegendPos::Best, None);
     let (x, y) = (channel("x"), channel("y"));
+    if !target.is_empty() {
+        path.push(
+            Series::line("path to follow", target.to_vec())
+                .with_line(Line::Dashed)
+                .with_width(1.5),
+        );
+    }
     path.push(Series::line(
         "rear frame origin",
         x.into_iter().zip(y).collect(),

@@ -151,6 +151,34 @@ impl Path {
         }
     }
 
+    /// Points of the path (x, y in m) from its start over `length` m along it, at most
+    /// [`POINTS`] + 1 of them (a circle past one lap is drawn once more around).
+    pub fn points(&self, length: f64) -> Vec<(f64, f64)> {
+        let length = length.max(0.0);
+        (0..=POINTS)
+            .map(|k| length * k as f64 / POINTS as f64)
+            .map(|s| match *self {
+                Path::Straight => (s, 0.0),
+                Path::Circle { lead_in, radius } if s > lead_in => {
+                    let angle = (s - lead_in) / radius.abs();
+                    (
+                        lead_in + radius.abs() * angle.sin(),
+                        radius * (1.0 - angle.cos()),
+                    )
+                }
+                Path::Circle { .. } => (s, 0.0),
+                Path::LaneChange {
+                    start,
+                    length: l,
+                    offset,
+                } => {
+                    let xi = ((s - start) / l).clamp(0.0, 1.0);
+                    (s, offset * 0.5 * (1.0 - (PI * xi).cos()))
+                }
+            })
+            .collect()
+    }
+
     /// The path in words.
     pub fn describe(&self) -> String {
         match *self {
@@ -182,6 +210,9 @@ fn on_circle(x: f64, y: f64, lead_in: f64, radius: f64) -> PathError {
         curvature: 1.0 / radius,
     }
 }
+
+/// Intervals of [`Path::points`].
+pub const POINTS: usize = 2000;
 
 /// `a − b` wrapped into (−π, π].
 pub fn angle_difference(a: f64, b: f64) -> f64 {
