@@ -9,7 +9,6 @@ use super::path::Path;
 use super::rider::{PreviewRider, RiderSettings, SpeedTarget, STATES};
 use super::rider_design::{design_speeds, schedule, DesignPoint};
 use super::steady::solve;
-use super::vehicles::Rider;
 use crate::model::MotorcycleModel;
 
 /// What the rider is asked to do.
@@ -76,20 +75,16 @@ pub fn ride(
         gains,
         feed_forward,
         mass,
-    );
-    let pulsed = Pulsed {
-        rider: &rider,
-        pulse: ride.pulse,
-    };
+    )
+    .with_pulse(ride.pulse);
     let mut x0 = model.full_from_reduced(&start_state);
     x0.extend(rider.initial_states(start_roll));
     let observe = |t: f64, x: &[f64], z: &[f64]| {
         let mut dz = [0.0; STATES];
-        let (mut inputs, intent) = rider.decide(t, x, z, &mut dz);
-        inputs.steer_torque += ride.pulse.map_or(0.0, |p| p.at(t));
+        let (inputs, intent) = rider.decide(t, x, z, &mut dz);
         (inputs, intent.speed, intent.roll, intent.path_error)
     };
-    let (samples, stopped) = record_run(model, &pulsed, x0, record, method, observe)?;
+    let (samples, stopped) = record_run(model, &rider, x0, record, method, observe)?;
     let history = finish(
         describe(ride, &design, record.rate),
         samples,
@@ -109,31 +104,6 @@ pub fn ride(
         design,
         torque_limited,
     })
-}
-
-/// The rider with a pulse added to its steer torque.
-struct Pulsed<'a> {
-    rider: &'a PreviewRider,
-    pulse: Option<Pulse>,
-}
-
-impl Rider for Pulsed<'_> {
-    fn len(&self) -> usize {
-        self.rider.len()
-    }
-
-    fn act(
-        &self,
-        model: &MotorcycleModel,
-        t: f64,
-        x: &[f64],
-        z: &[f64],
-        dz: &mut [f64],
-    ) -> crate::model::Inputs {
-        let mut inputs = self.rider.act(model, t, x, z, dz);
-        inputs.steer_torque += self.pulse.map_or(0.0, |p| p.at(t));
-        inputs
-    }
 }
 
 /// The run in words: the CSV's first comment.

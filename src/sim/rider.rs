@@ -18,22 +18,26 @@
 //!   V·T_plan ahead;
 //! - target roll φ_t = φ_ff(V_t, κ) − K_e·e (rad), limited to ±`max_roll_deg`, then lagged
 //!   by a first-order filter of time constant `target_roll_lag` (the rider's state z_t);
-//! - steer torque τ = τ_ff(V_t, κ) + K_φ·(z_t − φ) + (K_φ/T_i)·∫(z_t − φ) dt − K_p·z_p with
-//!   z_p the roll rate low-passed at `roll_rate_cutoff`, limited to ±`max_steer_torque`
-//!   (the integral holds while the torque is at the limit);
+//! - steer torque τ = τ_ff(V_t, κ) + K_φ·(z_t − φ) + (K_φ/T_i)·∫(z_t − φ) dt − K_p·z_p − C_δ·δ̇
+//!   with z_p the roll rate low-passed at `roll_rate_cutoff` and δ̇ the steer rate, limited
+//!   to ±`max_steer_torque` (the integral holds while the torque is at the limit; T_i = 0, the
+//!   default, is no integral);
 //! - drive torque T = T_ff(V_t, κ) + K_v·(V_t − V) + (K_v/T_v)·∫(V_t − V) dt + m·r·A_t with
 //!   K_v = m·r/`speed_time` (m the total mass, r the rear wheel radius, A_t the target's
 //!   acceleration); a negative T brakes, split by the vehicle's `brakes.front_share`.
 //!
 //! φ_ff, τ_ff and T_ff are the steady turn's roll, steer torque and drive torque at the target
-//! speed V_t and the curvature of the path V·`feed_forward_time` ahead (along the same arc) ([`super::steady`]); without them (`feed_forward =
-//! false`) the loop alone finds the torque, an independent check of `wobble corner`. K_φ,
-//! K_p and K_e are designed from the linear model at each speed ([`super::rider_design`])
-//! unless the settings fix them.
+//! speed V_t and the planned curvature, β_ff its sideslip at the nearest point's curvature
+//! ([`super::steady`]). A steer-torque pulse, when asked for, is added to τ. Without
+//! them (`feed_forward = false`) the loop alone must find the torque; its path loop is
+//! proportional only, so it then rides a circle outside it (docs/rider.md). K_φ, K_p, C_δ, T_p
+//! and K_e are designed from the linear model at each speed ([`super::rider_design`]) unless
+//! the settings fix them.
 
 use serde::Serialize;
 
 use super::history::Probe;
+use super::maneuver::Pulse;
 use super::path::{angle_difference, Path};
 use super::steady::{Mix, Steady, Table};
 use super::vehicles::Rider;
@@ -200,6 +204,8 @@ pub struct PreviewRider {
     pub gains: Table<Gains>,
     /// The steady-turn feed-forward (`None` when switched off).
     pub feed_forward: Option<Table<Steady>>,
+    /// A steer-torque pulse added to the torque the law gives.
+    pub pulse: Option<Pulse>,
     /// Total mass times rear wheel radius (kg m): K_v = this / `speed_time`.
     mass_radius: f64,
     /// Fraction of a brake torque at the front.
@@ -216,8 +222,6 @@ pub struct Intent {
     pub roll: f64,
     /// Distance from the path (m, + left of it).
     pub path_error: f64,
-    /// The steer torque was at its limit.
-    pub torque_limited: bool,
 }
 
 impl PreviewRider {
@@ -238,10 +242,16 @@ impl PreviewRider {
             settings,
             gains,
             feed_forward,
+            pulse: None,
             mass_radius: total_mass * model.spec.rear_wheel.radius,
             front_brake_share: model.spec.brakes.front_share,
             view: Probe::of(model),
         }
+    }
+
+    /// The same rider with `pulse` added to its steer torque.
+    pub fn with_pulse(self, pulse: Option<Pulse>) -> Self {
+        PreviewRider { pulse, ..self }
     }
 
     /// The rider's initial states for a start in steady running at the target's first speed
@@ -297,7 +307,7 @@ impl PreviewRider {
             - gains.steer_damping * x[v.steer_rate];
         let limit = s.max_steer_torque;
         let torque_limited = wanted.abs() > limit;
-        let steer_torque = wanted.clamp(-limit, limit);
+        let steer_torque = wanted.clamp(-limit, limit) + self.pulse.map_or(0.0, |p| p.at(t));
         // conditional integration: no wind-up while the torque is at its limit
         dz[1] = if torque_limited && wanted.signum() == roll_error.signum() {
             0.0
@@ -328,7 +338,6 @@ impl PreviewRider {
             speed: target_speed,
             roll: z[2],
             path_error: -near.lateral,
-            torque_limited,
         };
         (inputs, intent)
     }

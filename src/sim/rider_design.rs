@@ -112,7 +112,7 @@ pub struct DesignPoint {
     pub roll_loop_real: f64,
     /// Largest real part above the band, closed loop (1/s).
     pub above_real: f64,
-    /// The same, open loop (1/s; −∞ without modes above the band).
+    /// The same, open loop in straight running (1/s; −∞ without modes above the band).
     pub above_real_open: f64,
     /// Largest real part over all closed-loop modes, straight running (1/s).
     pub abscissa: f64,
@@ -296,50 +296,35 @@ pub fn design_gains(
         .collect::<Result<_, _>>()?;
     let eig =
         |a: &DMatrix<f64>| eigenvalues(a).map_err(|cause| DesignError::Eigen { speed, cause });
-    let mut allowed = Vec::with_capacity(plants.len());
-    let mut above_open = f64::NEG_INFINITY;
-    for plant in &plants {
-        let (_, above) = split_real(&eig(&plant.a)?);
-        above_open = above_open.max(above);
-        allowed.push(if above < 0.0 {
-            (0.25 * above).min(-0.05)
-        } else {
-            above
-        });
-    }
-    // the criterion of the module docs without its gain term, worst over the plants, and the
-    // worst parts of the spectra
-    let judge_on = |count: usize,
-                    closed: &dyn Fn(&LoopPlant) -> DMatrix<f64>,
-                    decay: f64|
-     -> Result<(f64, f64, f64), DesignError> {
-        let mut worst = (f64::NEG_INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
-        for (plant, allowed) in plants.iter().zip(&allowed).take(count) {
-            let values = eig(&closed(plant))?;
-            let (band, above) = split_real(&values);
-            let abscissa = band.max(above);
-            let mut j =
-                band.max(-decay) + mean_capped(&values, decay) + 10.0 * (above - allowed).max(0.0);
-            if abscissa >= 0.0 {
-                j += 100.0 + abscissa;
-            }
-            worst = (worst.0.max(j), worst.1.max(band), worst.2.max(above));
-        }
-        Ok(worst)
+    let (straight, turns) = plants.split_first().expect("straight running comes first");
+    let (_, above_open) = split_real(&eig(&straight.a)?);
+    // the rider may take at most three quarters of the wobble's decay (module docs)
+    let allowed = if above_open < 0.0 {
+        (0.25 * above_open).min(-0.05)
+    } else {
+        above_open
     };
-    // judged on straight running (the first point); the turns are a constraint: stable with a
-    // margin (module docs)
+    // the criterion of the module docs without its gain term, judged on straight running; the
+    // turns are a constraint: stable with a margin. Also the largest real parts in and above
+    // the band, straight running.
     let judge = |closed: &dyn Fn(&LoopPlant) -> DMatrix<f64>,
                  decay: f64|
      -> Result<(f64, f64, f64), DesignError> {
-        let (mut j, band, above) = judge_on(1, closed, decay)?;
-        for plant in &plants[1..] {
+        let values = eig(&closed(straight))?;
+        let (band, above) = split_real(&values);
+        let abscissa = band.max(above);
+        let mut j =
+            band.max(-decay) + mean_capped(&values, decay) + 10.0 * (above - allowed).max(0.0);
+        if abscissa >= 0.0 {
+            j += 100.0 + abscissa;
+        }
+        for plant in turns {
             let (b, a) = split_real(&eig(&closed(plant))?);
             j += 100.0 * (b.max(a) + TURN_MARGIN).max(0.0);
         }
         Ok((j, band, above))
     };
-    let mgh = plants[0].gravity_stiffness;
+    let mgh = straight.gravity_stiffness;
     let log_grid = |lo: f64, hi: f64, n: usize| -> Vec<f64> {
         (0..n)
             .map(|k| lo * (hi / lo).powf(k as f64 / (n - 1) as f64))
@@ -402,7 +387,7 @@ pub fn design_gains(
         &|p: &LoopPlant| p.closed(&gains, speed, settings),
         settings.target_decay,
     )?;
-    let turns_real = plants[1..]
+    let turns_real = turns
         .iter()
         .map(|p| {
             let (band, above) = split_real(&eig(&p.closed(&gains, speed, settings))?);
