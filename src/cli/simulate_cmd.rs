@@ -441,16 +441,37 @@ fn warn_design(design: &[DesignPoint], settings: &wobble::sim::rider::RiderSetti
     }
 }
 
+/// The steady part of a ridden run (the JSON's `steady`).
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+struct Steady {
+    /// Start of the part (s).
+    from: f64,
+    /// Mean steer torque, raw and filtered (N m).
+    steer_torque: f64,
+    steer_torque_filtered: f64,
+    /// Mean roll and steer (deg).
+    roll_deg: f64,
+    steer_deg: f64,
+    /// RMS and largest |distance from the path| (m).
+    path_error_rms: f64,
+    path_error_max: f64,
+    /// Mean and largest |speed − target| (m/s).
+    speed_error: f64,
+    speed_error_max: f64,
+}
+
 /// The steady summary over the samples from `from` (s): means of the steer torques, roll
-/// and steer, the RMS path error and the mean |speed − target|.
-fn steady_summary(h: &TimeHistory, from: f64) -> Option<serde_json::Value> {
+/// and steer, the RMS path error and the mean |speed − target|; `None` when the run stopped
+/// before `from`.
+fn steady_summary(h: &TimeHistory, from: f64) -> Option<Steady> {
     let time = h.channel("time").expect("a channel");
     let start = time.partition_point(|t| *t < from);
     if start >= time.len() {
-        return None; // the run stopped before the steady part
+        return None;
     }
     let part = |name: &str| -> Vec<f64> { h.channel(name).expect("a channel")[start..].to_vec() };
-    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let largest = |v: &[f64]| v.iter().fold(0.0f64, |m, e| m.max(e.abs()));
     let path = part("path_error");
     let (speed, target) = (part("speed"), part("target_speed"));
     let speed_error: Vec<f64> = speed
@@ -458,17 +479,17 @@ fn steady_summary(h: &TimeHistory, from: f64) -> Option<serde_json::Value> {
         .zip(&target)
         .map(|(v, t)| (v - t).abs())
         .collect();
-    Some(serde_json::json!({
-        "from": from,
-        "steer_torque": mean(&part("steer_torque")),
-        "steer_torque_filtered": mean(&part("steer_torque_filtered")),
-        "roll_deg": mean(&part("roll_deg")),
-        "steer_deg": mean(&part("steer_deg")),
-        "path_error_rms": mean(&path.iter().map(|e| e * e).collect::<Vec<_>>()).sqrt(),
-        "path_error_max": path.iter().fold(0.0f64, |m, e| m.max(e.abs())),
-        "speed_error": mean(&speed_error),
-        "speed_error_max": speed_error.iter().fold(0.0f64, |m, e| m.max(*e)),
-    }))
+    Some(Steady {
+        from,
+        steer_torque: mean(&part("steer_torque")),
+        steer_torque_filtered: mean(&part("steer_torque_filtered")),
+        roll_deg: mean(&part("roll_deg")),
+        steer_deg: mean(&part("steer_deg")),
+        path_error_rms: mean(&path.iter().map(|e| e * e).collect::<Vec<_>>()).sqrt(),
+        path_error_max: largest(&path),
+        speed_error: mean(&speed_error),
+        speed_error_max: largest(&speed_error),
+    })
 }
 
 /// The largest |value| of a channel and the channel's last value.
@@ -521,7 +542,8 @@ fn report(args: &SimulateArgs, run: &Run) {
             "final": {"time": t_last, "speed": speed_last, "roll_deg": roll_last, "steer_deg": steer_last, "y": y_last},
         });
         if let Some((design, limited)) = &run.ridden {
-            json["steady"] = steady.clone().unwrap_or_default(); // null: stopped before it
+            // null: the run stopped before it
+            json["steady"] = serde_json::to_value(steady).expect("plain values");
             json["entry"] = entry;
             json["torque_limited"] = serde_json::json!(limited);
             json["design"] = serde_json::to_value(design).expect("plain values");
@@ -556,14 +578,14 @@ fn report(args: &SimulateArgs, run: &Run) {
                 "steady (from {steady_from:.2} s): steer torque {:.4} N m (filtered {:.4}), roll \
                  {:.4} deg, steer {:.4} deg, path error RMS {:.4} m (max {:.4}), speed error \
                  {:.4} m/s (max {:.4})",
-                s["steer_torque"].as_f64().unwrap_or(f64::NAN),
-                s["steer_torque_filtered"].as_f64().unwrap_or(f64::NAN),
-                s["roll_deg"].as_f64().unwrap_or(f64::NAN),
-                s["steer_deg"].as_f64().unwrap_or(f64::NAN),
-                s["path_error_rms"].as_f64().unwrap_or(f64::NAN),
-                s["path_error_max"].as_f64().unwrap_or(f64::NAN),
-                s["speed_error"].as_f64().unwrap_or(f64::NAN),
-                s["speed_error_max"].as_f64().unwrap_or(f64::NAN),
+                s.steer_torque,
+                s.steer_torque_filtered,
+                s.roll_deg,
+                s.steer_deg,
+                s.path_error_rms,
+                s.path_error_max,
+                s.speed_error,
+                s.speed_error_max,
             );
         }
     }

@@ -303,25 +303,16 @@ pub fn run(args: StudyArgs) -> Result<(), Failure> {
     .map_err(Failure::analysis)?;
     let table = critical_table(&labelled, &modes);
     let moved = what_moved(&labelled, &modes);
-    let summary = summary_markdown(
-        &file.name,
-        &file.vehicle,
-        &file.speeds,
-        &table,
-        &moved,
-        &modes,
-    );
+    let summary = summary_markdown(&file.name, &file.vehicle, &file.speeds, &table, &moved);
     Output::File(dir.join("summary.md"))
         .write(|w| Ok(w.write_all(summary.as_bytes())?))
         .map_err(Failure::analysis)?;
-    let svg = figures
-        .iter()
-        .find(|p| p.extension().is_some_and(|e| e == "svg"))
-        .map(std::fs::read_to_string)
-        .transpose()
-        .map_err(|e| Failure::analysis(anyhow!("reading the overlay figure: {e}")))?
-        .unwrap_or_default();
-    let html = report_html(&file.name, &summary_table_html(&table, &modes), &svg, &text);
+    let html = report_html(
+        &file.name,
+        ("Critical speeds", &table.html()),
+        ("Real parts over speed", &svg_of(&figures)?),
+        &text,
+    );
     Output::File(dir.join("report.html"))
         .write(|w| Ok(w.write_all(html.as_bytes())?))
         .map_err(Failure::analysis)?;
@@ -335,10 +326,25 @@ pub fn run(args: StudyArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+/// The SVG text of the first `.svg` among `written` (empty without one), for the report.
+fn svg_of(written: &[PathBuf]) -> Result<String, Failure> {
+    written
+        .iter()
+        .find(|p| p.extension().is_some_and(|e| e == "svg"))
+        .map(|p| {
+            std::fs::read_to_string(p)
+                .map_err(|e| Failure::analysis(anyhow!("reading {}: {e}", p.display())))
+        })
+        .transpose()
+        .map(Option::unwrap_or_default)
+}
+
 /// Per variant and mode: its critical speeds in words (`unstable above 41.2`, `stable above
 /// 6.1`, `stable`/`unstable` throughout, `—` where the mode is not found).
-fn critical_table(variants: &[(String, &Sweep)], modes: &[ModeName]) -> Vec<(String, Vec<String>)> {
-    variants
+fn critical_table(variants: &[(String, &Sweep)], modes: &[ModeName]) -> Table {
+    let mut head = vec!["variant".to_string()];
+    head.extend(modes.iter().map(|m| m.as_str().to_string()));
+    let rows = variants
         .iter()
         .map(|(label, s)| {
             let cells = modes
@@ -385,16 +391,16 @@ fn critical_table(variants: &[(String, &Sweep)], modes: &[ModeName]) -> Vec<(Str
                 .collect();
             (label.clone(), cells)
         })
-        .collect()
+        .collect();
+    Table { head, rows }
 }
 
 fn summary_markdown(
     name: &str,
     vehicle: &Path,
     speeds: &str,
-    table: &[(String, Vec<String>)],
+    table: &Table,
     moved: &[String],
-    modes: &[ModeName],
 ) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# {name}\n");
@@ -402,14 +408,9 @@ fn summary_markdown(
         s,
         "Speed sweep of `{}` at {speeds} m/s, {} variants.\n",
         vehicle.display(),
-        table.len()
+        table.rows.len()
     );
-    let names: Vec<&str> = modes.iter().map(|m| m.as_str()).collect();
-    let _ = writeln!(s, "| variant | {} |", names.join(" | "));
-    let _ = writeln!(s, "|---|{}", "---|".repeat(modes.len()));
-    for (label, cells) in table {
-        let _ = writeln!(s, "| {label} | {} |", cells.join(" | "));
-    }
+    s.push_str(&table.markdown());
     let _ = writeln!(s, "\nWhat moved:\n");
     for line in moved {
         let _ = writeln!(s, "- {line}");
@@ -484,25 +485,53 @@ fn escape(text: &str) -> String {
         .replace('"', "&quot;")
 }
 
-fn summary_table_html(table: &[(String, Vec<String>)], modes: &[ModeName]) -> String {
-    let mut s = String::from("<table><tr><th>variant</th>");
-    for m in modes {
-        let _ = write!(s, "<th>{}</th>", m.as_str());
+/// A table of the summary and the report: column heads (the first is the variants'), and one
+/// row per variant (its label, its cells).
+struct Table {
+    head: Vec<String>,
+    rows: Vec<(String, Vec<String>)>,
+}
+
+impl Table {
+    /// As Markdown.
+    fn markdown(&self) -> String {
+        let mut s = format!(
+            "| {} |\n|{}\n",
+            self.head.join(" | "),
+            "---|".repeat(self.head.len())
+        );
+        for (label, cells) in &self.rows {
+            let _ = writeln!(s, "| {label} | {} |", cells.join(" | "));
+        }
+        s
     }
-    s.push_str("</tr>");
-    for (label, cells) in table {
-        let _ = write!(s, "<tr><td>{}</td>", escape(label));
-        for c in cells {
-            let _ = write!(s, "<td>{}</td>", escape(c));
+
+    /// As HTML, escaped.
+    fn html(&self) -> String {
+        let mut s = String::from("<table><tr>");
+        for h in &self.head {
+            let _ = write!(s, "<th>{}</th>", escape(h));
         }
         s.push_str("</tr>");
+        for (label, cells) in &self.rows {
+            let _ = write!(s, "<tr><td>{}</td>", escape(label));
+            for c in cells {
+                let _ = write!(s, "<td>{}</td>", escape(c));
+            }
+            s.push_str("</tr>");
+        }
+        s.push_str("</table>");
+        s
     }
-    s.push_str("</table>");
-    s
 }
 
 /// The self-contained report: no scripts, no network, the figure inline.
-fn report_html(name: &str, table: &str, svg: &str, study: &str) -> String {
+fn report_html(
+    name: &str,
+    (table_heading, table): (&str, &str),
+    (figure_heading, svg): (&str, &str),
+    study: &str,
+) -> String {
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
@@ -510,9 +539,11 @@ fn report_html(name: &str, table: &str, svg: &str, study: &str) -> String {
          padding:0 1em;color:#222}}table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px \
          solid #bbb;padding:4px 8px;text-align:left}}th{{background:#eee}}pre{{background:#f6f6f6;\
          padding:1em;overflow:auto}}figure svg{{max-width:100%;height:auto}}</style></head><body>\
-         <h1>{title}</h1><h2>Critical speeds</h2>{table}<h2>Real parts over speed</h2>\
+         <h1>{title}</h1><h2>{table_heading}</h2>{table}<h2>{figure_heading}</h2>\
          <figure>{svg}</figure><h2>The study file</h2><pre>{study}</pre></body></html>\n",
         title = escape(name),
+        table_heading = escape(table_heading),
+        figure_heading = escape(figure_heading),
         study = escape(study),
     )
 }
@@ -623,22 +654,24 @@ impl CornerStudy<'_> {
                 head.push(format!("{} at {v} m/s", describe(Some(*t))));
             }
         }
-        let _ = writeln!(md, "| {} |", head.join(" | "));
-        let _ = writeln!(md, "|{}", "---|".repeat(head.len()));
-        let mut rows: Vec<(String, Vec<String>)> = Vec::new();
-        for (v, fams) in variants.iter().zip(&families) {
-            let cells: Vec<String> = fams
-                .iter()
-                .flat_map(|fam| {
-                    report_speeds.iter().map(move |s| {
-                        torque_at(fam, *s)
-                            .map_or("— (no steady turn)".into(), |x| format!("{x:.3}"))
+        let rows: Vec<(String, Vec<String>)> = variants
+            .iter()
+            .zip(&families)
+            .map(|(v, fams)| {
+                let cells = fams
+                    .iter()
+                    .flat_map(|fam| {
+                        report_speeds.iter().map(move |s| {
+                            torque_at(fam, *s)
+                                .map_or("— (no steady turn)".into(), |x| format!("{x:.3}"))
+                        })
                     })
-                })
-                .collect();
-            let _ = writeln!(md, "| {} | {} |", v.label, cells.join(" | "));
-            rows.push((v.label.clone(), cells));
-        }
+                    .collect();
+                (v.label.clone(), cells)
+            })
+            .collect();
+        let table = Table { head, rows };
+        md.push_str(&table.markdown());
         let _ = writeln!(md, "\nWhat changed most:\n");
         for (k, t) in turns.iter().enumerate() {
             for s in &report_speeds {
@@ -678,40 +711,23 @@ impl CornerStudy<'_> {
                     })
             })
             .collect();
-        let mut svg = String::new();
-        let mut figures = 0;
+        let mut written = Vec::new();
         for (stem, fig) in wobble::plot::cornering_figures(&f.name, "per variant", &curves) {
-            let written = wobble::plot::render(&fig, self.dir, &stem).map_err(Failure::analysis)?;
-            figures += written.len();
+            let paths = wobble::plot::render(&fig, self.dir, &stem).map_err(Failure::analysis)?;
+            // the torque figure first: the one the report shows
             if stem == "steer-torque" {
-                if let Some(p) = written
-                    .iter()
-                    .find(|p| p.extension().is_some_and(|e| e == "svg"))
-                {
-                    svg = std::fs::read_to_string(p)
-                        .map_err(|e| Failure::analysis(anyhow!("reading {}: {e}", p.display())))?;
-                }
+                written.splice(0..0, paths);
+            } else {
+                written.extend(paths);
             }
         }
-        let mut table = String::from("<table><tr>");
-        for h in &head {
-            let _ = write!(table, "<th>{}</th>", escape(h));
-        }
-        table.push_str("</tr>");
-        for (label, cells) in &rows {
-            let _ = write!(table, "<tr><td>{}</td>", escape(label));
-            for c in cells {
-                let _ = write!(table, "<td>{}</td>", escape(c));
-            }
-            table.push_str("</tr>");
-        }
-        table.push_str("</table>");
-        let html = report_html(&f.name, &table, &svg, self.text)
-            .replace("<h2>Critical speeds</h2>", "<h2>Steer torque (N m)</h2>")
-            .replace(
-                "<h2>Real parts over speed</h2>",
-                "<h2>Steer torque over speed</h2>",
-            );
+        let figures = written.len();
+        let html = report_html(
+            &f.name,
+            ("Steer torque (N m)", &table.html()),
+            ("Steer torque over speed", &svg_of(&written)?),
+            self.text,
+        );
         Output::File(self.dir.join("report.html"))
             .write(|w| Ok(w.write_all(html.as_bytes())?))
             .map_err(Failure::analysis)?;
