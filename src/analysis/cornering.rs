@@ -48,6 +48,46 @@ pub enum Turn {
     Roll(#[serde(with = "super::stored::float")] f64),
 }
 
+impl Turn {
+    /// The turn of a lean (roll) angle in degrees, as `--lean-deg` takes it: > 0 leans into a
+    /// left turn (roll < 0), 0 is straight running (`None`), |lean| < 85°.
+    pub fn from_lean_deg(lean: f64) -> Result<Option<Turn>, String> {
+        if lean == 0.0 {
+            Ok(None)
+        } else if lean.is_finite() && lean.abs() < 85.0 {
+            Ok(Some(Turn::Roll(-lean.to_radians())))
+        } else {
+            Err(format!("{lean} deg: expected |lean| < 85 deg"))
+        }
+    }
+
+    /// The turn of a path radius (m), as `--radius` takes it: > 0 left, < 0 right, finite
+    /// and not 0.
+    pub fn from_radius(radius: f64) -> Result<Turn, String> {
+        if radius == 0.0 {
+            Err("a radius of 0 m (+ left, − right)".into())
+        } else if !radius.is_finite() {
+            Err(format!("a radius of {radius} m: expected a finite radius"))
+        } else {
+            Ok(Turn::Radius(radius))
+        }
+    }
+}
+
+/// Words for a turn (`straight running`, `R = 50 m`, `lean 30°`).
+pub fn describe(turn: Option<Turn>) -> String {
+    match turn {
+        None => "straight running".into(),
+        Some(Turn::Radius(r)) => format!("R = {r} m"),
+        Some(Turn::Roll(phi)) => format!("lean {}°", round6(-phi.to_degrees())),
+    }
+}
+
+/// `x` rounded to 6 decimals (a lean given as 30 deg comes back from radians as 29.999…).
+pub fn round6(x: f64) -> f64 {
+    (x * 1e6).round() / 1e6
+}
+
 /// Smallest continuation step, as a fraction of the way from straight running to the turn.
 pub const MIN_STEP: f64 = 1.0 / 4096.0;
 
@@ -474,7 +514,8 @@ fn check(speed: f64, turn: Turn) -> Result<(), CorneringError> {
     }
 }
 
-fn describe(turn: Turn) -> String {
+/// The turn as the solver's messages say it (`on a 50.00 m left turn`, `at -30.00 deg roll`).
+fn target_words(turn: Turn) -> String {
     match turn {
         Turn::Radius(r) => format!("on a {:.2} m {} turn", r.abs(), side(r)),
         Turn::Roll(phi) => format!("at {:.2} deg roll", phi.to_degrees()),
@@ -604,7 +645,7 @@ fn continuation(
                 });
                 return Err(CorneringError::NoSteadyTurn {
                     speed,
-                    target: describe(turn),
+                    target: target_words(turn),
                     reached_percent: 100.0 * last.0,
                     reached,
                     equation,
@@ -641,7 +682,7 @@ fn within_lock(
     }
     Err(CorneringError::SteerLock {
         speed: solved.speed,
-        target: describe(turn),
+        target: target_words(turn),
         needed_deg: solved.steer.abs().to_degrees(),
         lock_deg: lock.to_degrees(),
     })

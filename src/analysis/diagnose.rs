@@ -351,7 +351,7 @@ impl<'a> Evaluator<'a> {
 
 /// A tolerance of the vehicle as built: a number of the file (a `--set` key) known to within
 /// ± `delta` (in the key's unit). Its effect on every prediction joins the measurement noise as
-/// a correlated error (see [`Noise`]).
+/// a correlated error (the noise model of the module docs).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Tolerance {
     /// The dotted key (`bodies.rider.mass`).

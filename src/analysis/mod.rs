@@ -16,3 +16,4 @@ pub mod stored;
 pub mod summary;
 pub mod sweep;
 pub mod trim;
+pub mod turn_table;

@@ -443,7 +443,10 @@ impl ModeShape {
     }
 
     /// Every coordinate by name with its amplitude: the base ones, then the effects'.
-    fn named(&self) -> impl Iterator<Item = (&'static str, Complex64)> + '_ {
+    /// Every coordinate with its amplitude: the 16 of [`Coordinate::ALL`] by their names
+    /// ([`Coordinate::as_str`]; zero where the model lacks one), then the effects' by their
+    /// layout names.
+    pub fn named(&self) -> impl Iterator<Item = (&'static str, Complex64)> + '_ {
         Coordinate::ALL
             .iter()
             .map(|c| (c.as_str(), self.get(*c)))

@@ -105,7 +105,7 @@ pub struct EigenBasis {
     n: usize,
     /// The states that are not frozen (rows of A not identically zero).
     kept: Vec<usize>,
-    /// The eigenvalues, in the order of [`eigen`](crate::analysis::eigen::eigen).
+    /// The eigenvalues, in the order of [`eigen`](crate::analysis::eigen::eigen()).
     values: Vec<Complex64>,
     /// Right eigenvectors (columns), over the kept states.
     v: DMatrix<Complex64>,
@@ -144,7 +144,7 @@ impl EigenBasis {
     }
 
     /// ∂λ/∂p of every eigenvalue (conjugates included, in the order of
-    /// [`eigen`](crate::analysis::eigen::eigen)), given `da` = ∂A/∂p.
+    /// [`eigen`](crate::analysis::eigen::eigen())), given `da` = ∂A/∂p.
     pub fn derivatives(
         &self,
         da: &DMatrix<f64>,
@@ -177,7 +177,7 @@ fn sub_matrix(m: &DMatrix<f64>, kept: &[usize]) -> DMatrix<f64> {
 }
 
 /// ∂λ/∂p of every eigenvalue of `a` (conjugates included, in the order of
-/// [`eigen`](crate::analysis::eigen::eigen)), given `da` = ∂A/∂p (see the module docs).
+/// [`eigen`](crate::analysis::eigen::eigen())), given `da` = ∂A/∂p (see the module docs).
 pub fn eigenvalue_derivatives(
     a: &DMatrix<f64>,
     da: &DMatrix<f64>,

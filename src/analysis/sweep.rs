@@ -286,6 +286,35 @@ pub struct Sweep {
     pub failures: Vec<SpeedFailure>,
 }
 
+/// The header of a sweep's CSV (`wobble sweep --csv`): speed (m/s), mode, real (1/s), imag
+/// (rad/s), frequency_hz (Hz), damping_ratio (-), branch (tracked-root index).
+pub const CSV_HEADER: &str = "speed,mode,real,imag,frequency_hz,damping_ratio,branch";
+
+impl Sweep {
+    /// One CSV row per root (one per conjugate pair, imag ≥ 0), each after `lead` (a leading
+    /// column with its comma, or empty), by speed then root order; numbers in the shortest
+    /// form that reads back to the same `f64`. The rows of `wobble sweep --csv` under
+    /// [`CSV_HEADER`].
+    pub fn write_csv_rows(&self, lead: &str, w: &mut dyn std::io::Write) -> std::io::Result<()> {
+        for p in &self.points {
+            for r in &p.roots {
+                writeln!(
+                    w,
+                    "{lead}{},{},{},{},{},{},{}",
+                    p.speed,
+                    r.name,
+                    r.value.re,
+                    r.value.im,
+                    r.frequency_hz,
+                    r.damping_ratio,
+                    r.branch
+                )?;
+            }
+        }
+        Ok(())
+    }
+}
+
 /// The outcome of one speed: its point and what the next speed starts from, or why it failed.
 type Outcome<W> = Result<(SpeedPoint, W), SpeedFailure>;
 

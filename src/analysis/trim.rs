@@ -635,3 +635,71 @@ fn finish(
         steps,
     })
 }
+
+/// The JSON of a straight-running trim (SI units; angles in rad except `pitch_deg`).
+#[derive(Debug, Clone, serde::Serialize)]
+#[allow(missing_docs)] // the keys are documented on `wobble trim --json` and in docs/
+pub struct TrimReport<'a> {
+    pub vehicle: &'a str,
+    pub dof: usize,
+    pub states: Vec<String>,
+    pub effects: Vec<&'static str>,
+    pub speed: f64,
+    pub total_mass: f64,
+    pub weight: f64,
+    pub cg: [f64; 3],
+    pub front_fz: f64,
+    pub rear_fz: f64,
+    pub front_share: f64,
+    pub front_sag: f64,
+    pub rear_sag: f64,
+    pub front_travel: f64,
+    pub rear_travel: f64,
+    pub pitch_deg: f64,
+    pub drive_torque: f64,
+    pub front_kappa: f64,
+    pub front_alpha: f64,
+    pub rear_kappa: f64,
+    pub rear_alpha: f64,
+    pub front_fx: f64,
+    pub rear_fx: f64,
+    pub front_my: f64,
+    pub rear_my: f64,
+    pub residual_norm: f64,
+    pub iterations: usize,
+    pub continuation_steps: usize,
+}
+
+/// The trim `t` of `model` as `wobble trim --json` prints it.
+pub fn trim_report<'a>(model: &'a MotorcycleModel, t: &StraightTrim) -> TrimReport<'a> {
+    TrimReport {
+        vehicle: &model.spec.name,
+        dof: model.dof(),
+        states: model.state_names(),
+        effects: model.effect_names(),
+        speed: t.speed,
+        total_mass: t.total_mass,
+        weight: t.total_mass * model.spec.gravity,
+        cg: t.cg,
+        front_fz: t.front_fz,
+        rear_fz: t.rear_fz,
+        front_share: t.front_fz / (t.front_fz + t.rear_fz),
+        front_sag: t.front_sag,
+        rear_sag: t.rear_sag,
+        front_travel: model.fork.travel,
+        rear_travel: model.shock.travel,
+        pitch_deg: t.pitch.to_degrees(),
+        drive_torque: t.drive_torque,
+        front_kappa: t.front_slips.kappa,
+        front_alpha: t.front_slips.alpha,
+        rear_kappa: t.rear_slips.kappa,
+        rear_alpha: t.rear_slips.alpha,
+        front_fx: t.front_fx_my.0,
+        rear_fx: t.rear_fx_my.0,
+        front_my: t.front_fx_my.1,
+        rear_my: t.rear_fx_my.1,
+        residual_norm: t.residual_norm,
+        iterations: t.iterations,
+        continuation_steps: t.steps,
+    }
+}

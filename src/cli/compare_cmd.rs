@@ -106,7 +106,7 @@ pub fn run(args: CompareArgs) -> Result<(), Failure> {
                 comparison: &comparison,
                 curves: &curves,
             };
-            write_comparison(dir, "compare", &loaded.name, &measurements, &[variant])
+            write_comparison(dir, "compare", loaded.name(), &measurements, &[variant])
                 .map_err(Failure::analysis)?
         }
         None => Vec::new(),

@@ -1,6 +1,5 @@
 //! `wobble corner`: steady turns over speed at one or more path radii (or roll angles).
 
-use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -9,6 +8,9 @@ use clap::Args;
 use serde::Serialize;
 use wobble::analysis::cornering::{turn_families, SteadyTurn, Turn, TurnFamily, TurnStop};
 use wobble::analysis::operating::speed_warnings;
+use wobble::analysis::turn_table::{
+    self, row, row_report, TurnReport, COLUMNS, CONVENTIONS, UNITS,
+};
 use wobble::model::MotorcycleModel;
 use wobble::plot::{cornering_figures, render, CorneringCurve, CorneringPoint};
 
@@ -16,15 +18,8 @@ use super::files::check_outputs;
 use super::output::{fixed, say};
 use super::speeds::{parse_speeds, Speeds};
 use super::turn_args::{describe, TurnArgs};
-use super::vehicle_analysis::{effect_names, state_names, warn_about_speed, VehicleArgs};
+use super::vehicle_analysis::{warn_about_speed, VehicleArgs};
 use super::Failure;
-
-/// Sign conventions, printed in `--help` and in the plots (docs/conventions.md).
-pub const CONVENTIONS: &str = "ISO 8855 axes (x forward, y left, z up). Radius R > 0 is a left \
-turn (yaw rate > 0), R < 0 a right turn. Roll > 0 leans right, so a left turn has roll < 0. \
-Steer angle > 0 turns the front wheel left. Steer torque > 0 is the rider turning the \
-handlebar to the left (about the steer axis); a negative torque in a left turn is \
-counter-steering. Sideslip > 0: the rear-frame origin moves to the left of the heading.";
 
 /// Arguments of `wobble corner`.
 ///
@@ -60,67 +55,6 @@ pub struct CornerArgs {
     /// The turns: `--radius 30,50,100` or `--lean-deg 15,30`.
     #[command(flatten)]
     turn: TurnArgs,
-}
-
-/// The CSV columns.
-pub const COLUMNS: [&str; 23] = [
-    "speed",
-    "radius",
-    "roll_deg",
-    "steer_deg",
-    "steer_torque",
-    "drive_torque",
-    "sideslip_deg",
-    "front_fz",
-    "rear_fz",
-    "front_fy",
-    "rear_fy",
-    "yaw_rate",
-    "lateral_acceleration",
-    "pitch_deg",
-    "front_camber_deg",
-    "rear_camber_deg",
-    "front_alpha_deg",
-    "rear_alpha_deg",
-    "front_kappa",
-    "rear_kappa",
-    "front_fx",
-    "rear_fx",
-    "front_mz",
-];
-
-/// Units of [`COLUMNS`].
-const UNITS: [&str; 23] = [
-    "m/s", "m", "deg", "deg", "N m", "N m", "deg", "N", "N", "N", "N", "rad/s", "m/s^2", "deg",
-    "deg", "deg", "deg", "deg", "-", "-", "N", "N", "N m",
-];
-
-fn row(t: &SteadyTurn) -> [f64; 23] {
-    [
-        t.speed,
-        t.radius,
-        t.roll.to_degrees(),
-        t.steer.to_degrees(),
-        t.steer_torque,
-        t.drive_torque,
-        t.sideslip.to_degrees(),
-        t.front.fz,
-        t.rear.fz,
-        t.front.fy,
-        t.rear.fy,
-        t.yaw_rate,
-        t.lateral_acceleration(),
-        t.pitch.to_degrees(),
-        t.front.camber.to_degrees(),
-        t.rear.camber.to_degrees(),
-        t.front.alpha.to_degrees(),
-        t.rear.alpha.to_degrees(),
-        t.front.kappa,
-        t.rear.kappa,
-        t.front.fx,
-        t.rear.fx,
-        t.front.mz,
-    ]
 }
 
 fn label(f: &TurnFamily) -> String {
@@ -208,21 +142,7 @@ fn reached(f: &TurnFamily) -> String {
 /// The CSV of the steady turns of `families`, one family after the other (the columns of
 /// [`COLUMNS`]).
 pub(super) fn write_csv(families: &[&[SteadyTurn]], w: &mut dyn Write) -> anyhow::Result<()> {
-    writeln!(w, "{}", COLUMNS.join(","))?;
-    let mut buffer = ryu::Buffer::new();
-    for turns in families {
-        for t in turns.iter() {
-            let mut line = String::with_capacity(400);
-            for (k, x) in row(t).iter().enumerate() {
-                if k > 0 {
-                    line.push(',');
-                }
-                line.push_str(buffer.format(*x));
-            }
-            writeln!(w, "{line}")?;
-        }
-    }
-    Ok(())
+    Ok(turn_table::write_csv(families, w)?)
 }
 
 /// The figure curve of one family's steady `turns` under `label`.
@@ -253,51 +173,6 @@ fn plot(dir: &Path, vehicle: &str, families: &[TurnFamily]) -> anyhow::Result<us
         n += render(&fig, dir, &stem)?.len();
     }
     Ok(n)
-}
-
-/// One steady turn as JSON: keyed by [`COLUMNS`] (the CSV's columns and units), with the
-/// vehicle, the residual and the conventions when it stands alone.
-#[derive(Serialize)]
-pub struct TurnReport<'a> {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    vehicle: Option<&'a str>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    dof: Option<usize>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    states: Option<Vec<String>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    effects: Option<Vec<&'static str>>,
-    #[serde(flatten)]
-    columns: BTreeMap<&'static str, f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    residual_norm: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    conventions: Option<&'static str>,
-}
-
-/// One steady turn of `model` as JSON, standing alone (`wobble trim --radius`).
-pub fn turn_report<'a>(model: &'a MotorcycleModel, t: &SteadyTurn) -> TurnReport<'a> {
-    TurnReport {
-        vehicle: Some(&model.spec.name),
-        dof: Some(model.dof()),
-        states: Some(state_names(model)),
-        effects: Some(effect_names(model)),
-        residual_norm: Some(t.residual_norm),
-        conventions: Some(CONVENTIONS),
-        ..row_report(t)
-    }
-}
-
-fn row_report(t: &SteadyTurn) -> TurnReport<'static> {
-    TurnReport {
-        vehicle: None,
-        dof: None,
-        states: None,
-        effects: None,
-        columns: COLUMNS.iter().copied().zip(row(t)).collect(),
-        residual_norm: None,
-        conventions: None,
-    }
 }
 
 /// One steady turn as a table.
@@ -345,8 +220,8 @@ fn report<'a>(model: &'a MotorcycleModel, families: &[TurnFamily]) -> CornerRepo
     CornerReport {
         vehicle: &model.spec.name,
         dof: model.dof(),
-        states: state_names(model),
-        effects: effect_names(model),
+        states: model.state_names(),
+        effects: model.effect_names(),
         conventions: CONVENTIONS,
         families: families
             .iter()

@@ -106,11 +106,11 @@ pub fn run(args: DiagnoseArgs) -> Result<(), Failure> {
                 &v.vehicle,
                 &v.set,
                 args.steps,
-                &loaded.name,
+                loaded.name(),
                 &measurements,
                 &d,
             )?
-            .write(&v.vehicle, dir, "diagnose", &loaded.name, &measurements)?
+            .write(&v.vehicle, dir, "diagnose", loaded.name(), &measurements)?
         }
         None => Vec::new(),
     };

@@ -104,7 +104,7 @@ fn model(args: &IdentifyArgs, path: &std::path::Path, speed: f64) -> Result<Mode
             ))
         })?;
     Ok(Model {
-        name: loaded.name,
+        name: loaded.name().to_string(),
         roots: point.roots.iter().map(|r| (r.name, r.value)).collect(),
     })
 }

@@ -12,7 +12,7 @@ mod modes_cmd;
 mod output;
 mod sensitivities;
 mod simulate_cmd;
-mod speeds;
+use wobble::speeds;
 mod study;
 mod sweep_cmd;
 mod synth_cmd;
@@ -135,5 +135,19 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Identify(args) => identify_cmd::run(args),
         Command::Study(args) => study::run(args),
         Command::Merge(args) => study::merge(args),
+    }
+}
+
+impl From<wobble::Error> for Failure {
+    fn from(e: wobble::Error) -> Self {
+        let code = if e.is_input() {
+            EXIT_INPUT
+        } else {
+            EXIT_ANALYSIS
+        };
+        Failure {
+            error: e.into_inner(),
+            code,
+        }
     }
 }

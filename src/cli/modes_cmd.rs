@@ -131,11 +131,11 @@ fn stability(root: &Root) -> &'static str {
 fn table(loaded: &Loaded, point: &SpeedPoint, operating: &str) {
     say!(
         "{}  {operating} at {:.3} m/s ({:.1} km/h): {} degrees of freedom, {} states",
-        loaded.name,
+        loaded.name(),
         point.speed,
         point.speed * 3.6,
-        loaded.dof,
-        loaded.states.len()
+        loaded.dof(),
+        loaded.states().len()
     );
     if !point.frozen.is_empty() {
         say!(
@@ -249,12 +249,12 @@ fn report<'a>(loaded: &'a Loaded, point: &'a SpeedPoint, operating: &'a str) -> 
         }
     }
     Report {
-        vehicle: &loaded.name,
+        vehicle: loaded.name(),
         speed: point.speed,
         operating_point: operating,
-        dof: loaded.dof,
-        states: &loaded.states,
-        effects: &loaded.effects,
+        dof: loaded.dof(),
+        states: loaded.states(),
+        effects: loaded.effects(),
         frozen_states: &point.frozen,
         linearization_error: point.linearization_error,
         eigenvalues,

@@ -10,7 +10,7 @@ use clap::Args;
 use serde::Serialize;
 use wobble::analysis::cornering::Turn;
 use wobble::analysis::summary::{summarize, ModeSummary, SpeedRange};
-use wobble::analysis::sweep::{sweep, SpeedModel, Sweep};
+use wobble::analysis::sweep::{sweep, SpeedModel, Sweep, CSV_HEADER};
 use wobble::plot::{write_tracked_sweep, write_turn_comparison};
 
 use super::files::check_outputs;
@@ -144,15 +144,15 @@ pub fn run(args: SweepArgs) -> Result<(), Failure> {
                 dir.clone()
             };
             let title = match r.turn {
-                None => loaded.name.clone(),
-                Some(_) => format!("{} ({})", loaded.name, describe(r.turn)),
+                None => loaded.name().to_string(),
+                Some(_) => format!("{} ({})", loaded.name(), describe(r.turn)),
             };
             figures += write_tracked_sweep(&sub, &title, &r.sweep, at)
                 .map_err(Failure::analysis)?
                 .len();
         }
         if runs.len() > 1 {
-            figures += write_turn_comparison(dir, &loaded.name, &runs_for_plot(&runs))
+            figures += write_turn_comparison(dir, loaded.name(), &runs_for_plot(&runs))
                 .map_err(Failure::analysis)?
                 .len();
         }
@@ -162,7 +162,7 @@ pub fn run(args: SweepArgs) -> Result<(), Failure> {
             serde_json::to_string_pretty(&report(&loaded, &runs[0]))
         } else {
             serde_json::to_string_pretty(&TurnsReport {
-                vehicle: &loaded.name,
+                vehicle: loaded.name(),
                 turns: runs.iter().map(|r| report(&loaded, r)).collect(),
             })
         }
@@ -225,11 +225,11 @@ struct TurnsReport<'a> {
 
 fn report<'a>(loaded: &'a Loaded, run: &'a Run) -> Report<'a> {
     Report {
-        vehicle: &loaded.name,
+        vehicle: loaded.name(),
         turn: run.turn.map(|t| describe(Some(t))),
-        dof: loaded.dof,
-        states: &loaded.states,
-        effects: &loaded.effects,
+        dof: loaded.dof(),
+        states: loaded.states(),
+        effects: loaded.effects(),
         frozen_states: run
             .sweep
             .points
@@ -257,10 +257,7 @@ fn runs_for_plot(runs: &[Run]) -> Vec<(String, &Sweep)> {
 /// (`R = 50 m`, `lean 30°`, `straight running`) when the run is about steady turns.
 fn write_csv(runs: &[Run], turning: bool, w: &mut dyn Write) -> anyhow::Result<()> {
     let lead = if turning { "turn," } else { "" };
-    writeln!(
-        w,
-        "{lead}speed,mode,real,imag,frequency_hz,damping_ratio,branch"
-    )?;
+    writeln!(w, "{lead}{CSV_HEADER}")?;
     for run in runs {
         let lead = if turning {
             format!("{},", describe(run.turn))
@@ -274,35 +271,26 @@ fn write_csv(runs: &[Run], turning: bool, w: &mut dyn Write) -> anyhow::Result<(
 
 /// The sweep's CSV without a turn column (header and rows), as `wobble sweep --csv` writes it.
 pub(super) fn write_points(sweep: &Sweep, lead: &str, w: &mut dyn Write) -> anyhow::Result<()> {
-    writeln!(w, "speed,mode,real,imag,frequency_hz,damping_ratio,branch")?;
+    writeln!(w, "{CSV_HEADER}")?;
     write_rows(sweep, lead, w)
 }
 
 /// One CSV row per root of `sweep`, each after `lead`.
 fn write_rows(sweep: &Sweep, lead: &str, w: &mut dyn Write) -> anyhow::Result<()> {
-    for p in &sweep.points {
-        for r in &p.roots {
-            writeln!(
-                w,
-                "{lead}{},{},{},{},{},{},{}",
-                p.speed, r.name, r.value.re, r.value.im, r.frequency_hz, r.damping_ratio, r.branch
-            )?;
-        }
-    }
-    Ok(())
+    Ok(sweep.write_csv_rows(lead, w)?)
 }
 
 fn summary(loaded: &Loaded, sweep: &Sweep, seconds: f64, threads: usize) {
     let (first, last) = match (sweep.points.first(), sweep.points.last()) {
         (Some(a), Some(b)) => (a.speed, b.speed),
         _ => {
-            say!("{}: no speed analysed", loaded.name);
+            say!("{}: no speed analysed", loaded.name());
             return;
         }
     };
     say!(
         "{}: {} speeds from {first} to {last} m/s in {:.3} s ({threads} {})",
-        loaded.name,
+        loaded.name(),
         sweep.points.len(),
         seconds,
         if threads == 1 { "thread" } else { "threads" }

@@ -137,7 +137,7 @@ pub fn run(args: SynthArgs) -> Result<(), Failure> {
     let rows = synthesized.points.len();
     if args.vehicle.json {
         let report = serde_json::json!({
-            "vehicle": loaded.name,
+            "vehicle": loaded.name(),
             "out": out.to_string(),
             "rows": rows,
             "seed": args.seed,

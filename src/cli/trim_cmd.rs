@@ -2,18 +2,18 @@
 
 use anyhow::anyhow;
 use clap::Args;
-use serde::Serialize;
 use wobble::analysis::cornering::{steady_turn, Turn};
 use wobble::analysis::operating::speed_warnings;
-use wobble::analysis::trim::{straight_trim, StraightTrim, TrimError};
+use wobble::analysis::trim::{straight_trim, trim_report, StraightTrim, TrimError};
 use wobble::model::MotorcycleModel;
 
-use super::corner_cmd::{turn_report, turn_table};
+use super::corner_cmd::turn_table;
 use super::output::{fixed, say};
 use super::speeds::parse_speed;
 use super::turn_args::TurnArgs;
-use super::vehicle_analysis::{effect_names, state_names, warn_about_speed, VehicleArgs};
+use super::vehicle_analysis::{warn_about_speed, VehicleArgs};
 use super::Failure;
+use wobble::analysis::turn_table::turn_report;
 
 /// Arguments of `wobble trim`.
 ///
@@ -58,78 +58,13 @@ pub fn run(args: TrimArgs) -> Result<(), Failure> {
         e => Failure::analysis(anyhow!("{}: {e}", args.vehicle.vehicle.display())),
     })?;
     if args.vehicle.json {
-        let text = serde_json::to_string_pretty(&report(&model, &trim)).map_err(Failure::input)?;
+        let text =
+            serde_json::to_string_pretty(&trim_report(&model, &trim)).map_err(Failure::input)?;
         say!("{text}");
     } else {
         table(&model, &trim);
     }
     Ok(())
-}
-
-/// The JSON of a straight-running trim (SI units; angles in rad except `pitch_deg`).
-#[derive(Serialize)]
-struct TrimReport<'a> {
-    vehicle: &'a str,
-    dof: usize,
-    states: Vec<String>,
-    effects: Vec<&'static str>,
-    speed: f64,
-    total_mass: f64,
-    weight: f64,
-    cg: [f64; 3],
-    front_fz: f64,
-    rear_fz: f64,
-    front_share: f64,
-    front_sag: f64,
-    rear_sag: f64,
-    front_travel: f64,
-    rear_travel: f64,
-    pitch_deg: f64,
-    drive_torque: f64,
-    front_kappa: f64,
-    front_alpha: f64,
-    rear_kappa: f64,
-    rear_alpha: f64,
-    front_fx: f64,
-    rear_fx: f64,
-    front_my: f64,
-    rear_my: f64,
-    residual_norm: f64,
-    iterations: usize,
-    continuation_steps: usize,
-}
-
-fn report<'a>(model: &'a MotorcycleModel, t: &StraightTrim) -> TrimReport<'a> {
-    TrimReport {
-        vehicle: &model.spec.name,
-        dof: model.dof(),
-        states: state_names(model),
-        effects: effect_names(model),
-        speed: t.speed,
-        total_mass: t.total_mass,
-        weight: t.total_mass * model.spec.gravity,
-        cg: t.cg,
-        front_fz: t.front_fz,
-        rear_fz: t.rear_fz,
-        front_share: t.front_fz / (t.front_fz + t.rear_fz),
-        front_sag: t.front_sag,
-        rear_sag: t.rear_sag,
-        front_travel: model.fork.travel,
-        rear_travel: model.shock.travel,
-        pitch_deg: t.pitch.to_degrees(),
-        drive_torque: t.drive_torque,
-        front_kappa: t.front_slips.kappa,
-        front_alpha: t.front_slips.alpha,
-        rear_kappa: t.rear_slips.kappa,
-        rear_alpha: t.rear_slips.alpha,
-        front_fx: t.front_fx_my.0,
-        rear_fx: t.rear_fx_my.0,
-        front_my: t.front_fx_my.1,
-        rear_my: t.rear_fx_my.1,
-        residual_norm: t.residual_norm,
-        iterations: t.iterations,
-        continuation_steps: t.steps,
-    }
 }
 
 fn table(model: &MotorcycleModel, t: &StraightTrim) {

@@ -2,7 +2,7 @@
 
 use anyhow::anyhow;
 use clap::Args;
-use wobble::analysis::cornering::Turn;
+pub use wobble::analysis::cornering::{describe, round6, Turn};
 
 use super::speeds::parse_finite;
 use super::Failure;
@@ -52,34 +52,11 @@ impl TurnArgs {
     }
 }
 
-/// A radius (m) or lean (deg) as a turn: a positive lean is a left turn (roll < 0); lean 0 is
-/// straight running.
+/// A radius (m) or lean (deg) as a turn (see [`Turn::from_radius`], [`Turn::from_lean_deg`]).
 fn parse_turn(is_radius: bool, value: f64) -> Result<Option<Turn>, String> {
     if is_radius {
-        if value == 0.0 {
-            Err("a radius of 0 m (+ left, − right)".into())
-        } else {
-            Ok(Some(Turn::Radius(value)))
-        }
-    } else if value == 0.0 {
-        Ok(None)
-    } else if value.abs() < 85.0 {
-        Ok(Some(Turn::Roll(-value.to_radians())))
+        Turn::from_radius(value).map(Some)
     } else {
-        Err(format!("{value} deg: expected |lean| < 85 deg"))
+        Turn::from_lean_deg(value)
     }
-}
-
-/// Words for a turn (`straight running`, `R = 50 m`, `lean 30°`).
-pub fn describe(turn: Option<Turn>) -> String {
-    match turn {
-        None => "straight running".into(),
-        Some(Turn::Radius(r)) => format!("R = {r} m"),
-        Some(Turn::Roll(phi)) => format!("lean {}°", round6(-phi.to_degrees())),
-    }
-}
-
-/// `x` rounded to 6 decimals (a lean given as 30 deg comes back from radians as 29.999…).
-pub fn round6(x: f64) -> f64 {
-    (x * 1e6).round() / 1e6
 }

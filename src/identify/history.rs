@@ -4,7 +4,7 @@
 //!
 //! Lines starting with `#` are comments and blank lines are skipped (both still count for the
 //! line numbers of messages); fields may be quoted and surrounding spaces are ignored, as in a
-//! measurement file ([`crate::measurement::read`]); column
+//! measurement file ([`crate::measurement::read::read()`]); column
 //! names are matched without regard to case. Only the columns asked for ([`TimeHistory::window`])
 //! must be numeric, so a file may carry text columns (an event marker) beside the signals.
 //!
@@ -227,7 +227,7 @@ pub fn read(path: &Path) -> Result<TimeHistory, HistoryError> {
 }
 
 /// The records of `text` that are neither blank nor comments, each with its line (1-based),
-/// split as a measurement file's ([`crate::measurement::read`]).
+/// split as a measurement file's ([`crate::measurement::read::read()`]).
 fn records(text: &str, file: &Path) -> Result<Vec<(usize, Vec<String>)>, HistoryError> {
     // a byte-order mark, as spreadsheets write it, is not part of the first column's name
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);

@@ -1,4 +1,4 @@
-//! Writing a modal measurement file in the canonical columns (what [`super::read`] reads back).
+//! Writing a modal measurement file in the canonical columns (what [`super::read::read()`] reads back).
 
 use std::io::Write;
 

@@ -273,6 +273,16 @@ impl MotorcycleModel {
         self.layout.nv
     }
 
+    /// The names of the reduced states, in the linearization's order.
+    pub fn state_names(&self) -> Vec<String> {
+        self.layout.names().iter().map(|s| s.to_string()).collect()
+    }
+
+    /// The names of the effects the model was built with, in the vehicle file's order.
+    pub fn effect_names(&self) -> Vec<&'static str> {
+        self.spec.effects.iter().map(|e| e.name).collect()
+    }
+
     /// Shock length (m), its derivative with respect to the swingarm angle (m/rad) at swingarm
     /// angle `angle` (rad from design).
     pub fn shock_length(&self, angle: f64) -> (f64, f64) {

@@ -19,6 +19,7 @@ pub mod history;
 pub mod integrate;
 pub mod maneuver;
 pub mod path;
+pub mod plan;
 pub mod ride;
 pub mod rider;
 pub mod rider_design;

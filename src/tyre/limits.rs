@@ -105,7 +105,7 @@ impl InputLimit {
 
 /// The inputs that the file's limits change at `input` (empty with limit checks off).
 ///
-/// Computed by the same function the evaluation uses ([`limit_inputs`]), so the report and the
+/// Computed by the same function the evaluation uses (`limit_inputs`), so the report and the
 /// numbers cannot disagree.
 pub fn input_limits(
     props: &TyreProperties,

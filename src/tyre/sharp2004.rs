@@ -358,8 +358,8 @@ impl Sharp2004Tyre {
     }
 
     /// The PAC-MC `.tir` file of this set: a header saying where the numbers come from and how
-    /// they were converted, then [MDI_HEADER], [UNITS], [MODEL], [DIMENSION], [VERTICAL],
-    /// [INCLINATION_ANGLE_RANGE], [SCALING_COEFFICIENTS] (all 1) and the longitudinal, lateral
+    /// they were converted, then `[MDI_HEADER]`, `[UNITS]`, `[MODEL]`, `[DIMENSION]`, `[VERTICAL]`,
+    /// `[INCLINATION_ANGLE_RANGE]`, `[SCALING_COEFFICIENTS]` (all 1) and the longitudinal, lateral
     /// and aligning coefficients, each line with a comment giving the thesis name, its raw value
     /// and the rule applied. Values are written so that they read back to the same `f64`.
     pub fn tir_text(&self) -> String {

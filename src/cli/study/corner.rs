@@ -88,7 +88,7 @@ impl Phased for CornerKind {
     }
 
     fn input<'c>(ctx: &'c Context, _: &Plan, at: usize) -> Result<&'c MotorcycleModel, Failure> {
-        match &ctx.loaded_at(at)?.vehicle {
+        match ctx.loaded_at(at)?.model() {
             Vehicle::Motorcycle(m) => Ok(m.as_ref()),
             Vehicle::Bicycle(_) => Err(Failure::input(anyhow!(
                 "variant `{}`: a benchmark bicycle; corner studies need a motorcycle file",

@@ -13,13 +13,13 @@ use wobble::plot::{Figure, LegendPos, Line, Rgb, Series};
 use wobble::sim::history::TimeHistory;
 
 use super::super::files::{stop_simulations_on_interrupt, Output};
-use super::super::simulate_cmd::{
-    interruption, simulate, summarize, Asked, Plan, Run, Spelling, Summary,
-};
+use super::super::simulate_cmd::{interruption, simulate_failure};
 use super::super::vehicle_analysis::Vehicle;
 use super::super::Failure;
 use super::report::{extremes, Report, Table};
 use super::Context;
+use wobble::sim::maneuver::SimError;
+use wobble::sim::plan::{simulate, summarize, Asked, Plan, Simulation as Run, Spelling, Summary};
 use wobble::study_file::{slug, Variant};
 
 /// Size of the time figures, pixels.
@@ -105,7 +105,7 @@ fn plan(ctx: &Context) -> Result<Plan, Failure> {
     let asked: Asked = ctx.settings(&f.simulate, "simulate")?;
     asked
         .check(Spelling::Key)
-        .map_err(|e| ctx.bad(format!("[simulate]: {:#}", e.error)))
+        .map_err(|e| ctx.bad(format!("[simulate]: {e}")))
 }
 
 /// The variants' motorcycle models (a benchmark bicycle is bad input).
@@ -113,7 +113,7 @@ fn motorcycles<'c>(ctx: &'c Context) -> Result<Vec<&'c MotorcycleModel>, Failure
     ctx.vehicles()?
         .iter()
         .zip(ctx.variants)
-        .map(|(l, v)| match &l.vehicle {
+        .map(|(l, v)| match l.model() {
             Vehicle::Motorcycle(m) => Ok(m.as_ref()),
             Vehicle::Bicycle(_) => Err(ctx.bad(format!(
                 "variant `{}`: a benchmark bicycle; simulate studies need a motorcycle file",
@@ -134,12 +134,9 @@ fn simulate_variants(
         .par_iter()
         .zip(ctx.variants.par_iter())
         .map(|(m, v)| {
-            let run = simulate(m, plan).map_err(|f| {
-                if f.code == super::super::EXIT_INPUT {
-                    ctx.bad(format!("[simulate], variant `{}`: {:#}", v.label, f.error))
-                } else {
-                    f.context(format!("variant `{}`", v.label))
-                }
+            let run = simulate(m, plan).map_err(|e| match e {
+                SimError::Settings(_) => ctx.bad(format!("[simulate], variant `{}`: {e}", v.label)),
+                e => simulate_failure(e).context(format!("variant `{}`", v.label)),
             });
             ctx.bar.inc(1);
             run

@@ -1,5 +1,6 @@
-//! Speeds and other numbers given on the command line, as clap value parsers (so a bad value
-//! is a usage error, exit 2, naming the flag).
+//! Speeds and other numbers as the command line takes them (`START:STOP:STEP` or a list; a
+//! forward speed; a finite number), as clap value parsers and for the Python bindings: a bad
+//! value is an error in words naming what was expected.
 
 /// Most speeds one sweep takes.
 const MAX_SPEEDS: usize = 1_000_000;
