@@ -64,6 +64,7 @@ pub mod curve;
 pub mod elements;
 mod error;
 pub mod knife_edge;
+mod loads;
 mod state;
 pub mod steer_feedback;
 mod tyres;
@@ -73,6 +74,7 @@ use nalgebra::{Matrix3, Vector3};
 pub use curve::Curve;
 pub use elements::{AeroElement, SuspensionElement};
 pub use error::ModelError;
+pub use loads::{HeadBearings, JointLoad, Loads, ShockLoad, TyreLoad};
 pub use state::{Inputs, Slot, StateEntry, StateLayout};
 pub use tyres::{scale_key, scaled_properties, ModelTyre};
 

@@ -53,7 +53,7 @@ pub use kinematics::{
     frame_pose, point_position, point_velocity,
 };
 pub use model::{BodyId, FrameId, Model, STANDARD_GRAVITY};
-pub use rnea::{bias_forces, rnea};
+pub use rnea::{bias_forces, joint_wrenches, rnea};
 pub use spatial::{Force, Motion};
 pub use transform::Transform;
 pub use workspace::Workspace;

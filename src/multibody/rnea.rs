@@ -77,3 +77,19 @@ pub(crate) fn rnea_pass(model: &Model, ws: &mut Workspace, vdot: Option<&[f64]>)
         }
     }
 }
+
+/// The wrench each joint transmits, after a forward dynamics on this workspace: for every body
+/// (index = [`BodyId::index`](super::BodyId::index)), the spatial force its parent (the ground
+/// for a root) exerts on it through its joint, in the body's frame, about the body's origin —
+/// everything the subtree beyond the joint needs to move as it does (gravity, the
+/// workspace's external forces, inertia), so the joint's own forces (τ, the joint-space
+/// springs and torques) are its components along the joint's axes and the rest is the
+/// constraint's. Runs the RNEA pass with the accelerations of the last forward dynamics on the
+/// poses, twists and external forces already in the workspace; [`Workspace::tau`] then holds
+/// M·v̇ + C again, the τ that forward dynamics was given.
+pub fn joint_wrenches<'w>(model: &Model, ws: &'w mut Workspace) -> &'w [super::Force] {
+    ws.check(model);
+    let vdot = ws.vdot.as_slice().to_vec();
+    rnea_pass(model, ws, Some(&vdot));
+    &ws.force
+}

@@ -81,6 +81,7 @@ pub struct GeometryTable {
     pub swingarm_angle_deg: f64,
     pub steering_head_height: f64,
     pub steer_lock_deg: Option<f64>,
+    pub head_bearing_spacing: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -77,6 +77,10 @@ pub struct Geometry {
     /// Steering lock: the largest steer angle either way, about the steer axis (rad). Steady
     /// turns that need more are refused.
     pub steer_lock: f64,
+    /// Distance between the two steering-head bearings along the steer axis, centred on the
+    /// steering-head reference point (m); `None` when the file does not give it (the joint's
+    /// load is then not split into bearing loads).
+    pub head_bearing_spacing: Option<f64>,
     /// Mechanical trail, derived: distance from the front contact point back to where the steer
     /// axis meets the ground, positive when the axis meets the ground ahead of the contact (m).
     pub trail: f64,
@@ -558,6 +562,7 @@ mod tests {
             swingarm_angle: 0.1,
             steering_head_height: 0.8,
             steer_lock: 0.6,
+            head_bearing_spacing: None,
             trail: 0.0,
         };
         let p = hard_points(&g, 0.3, 0.3);

@@ -656,8 +656,21 @@ fn geometry(
         )?,
         None => STEER_LOCK_DEFAULT_DEG,
     };
+    let head_bearing_spacing = g
+        .head_bearing_spacing
+        .map(|d| {
+            check.number(
+                "geometry.head_bearing_spacing",
+                d,
+                (Excluded(0.0), Included(0.5)),
+                "distance between the steering-head bearings",
+                "m",
+            )
+        })
+        .transpose()?;
     let caster = caster_deg.to_radians();
     Ok(Geometry {
+        head_bearing_spacing,
         steer_lock: steer_lock_deg.to_radians(),
         wheelbase,
         caster,
