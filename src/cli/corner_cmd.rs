@@ -15,11 +15,13 @@ use wobble::model::MotorcycleModel;
 use wobble::plot::{cornering_figures, render, CorneringCurve, CorneringPoint};
 
 use super::files::check_outputs;
+use super::loads_out::{self, loads_at, LoadsArgs};
 use super::output::{fixed, say};
 use super::speeds::{parse_speeds, Speeds};
 use super::turn_args::{describe, TurnArgs};
 use super::vehicle_analysis::{warn_about_speed, VehicleArgs};
 use super::Failure;
+use wobble::model::Loads;
 
 /// Arguments of `wobble corner`.
 ///
@@ -55,6 +57,22 @@ pub struct CornerArgs {
     /// The turns: `--radius 30,50,100` or `--lean-deg 15,30`.
     #[command(flatten)]
     turn: TurnArgs,
+    #[command(flatten)]
+    loads: LoadsArgs,
+}
+
+/// The loads of every steady turn solved: (turn in words, speed, loads).
+fn turn_loads(
+    model: &MotorcycleModel,
+    families: &[TurnFamily],
+) -> Result<Vec<(String, f64, Loads)>, Failure> {
+    let mut out = Vec::new();
+    for f in families {
+        for t in &f.turns {
+            out.push((label(f), t.speed, loads_at(model, &t.state, &t.inputs())?));
+        }
+    }
+    Ok(out)
 }
 
 fn label(f: &TurnFamily) -> String {
@@ -92,6 +110,19 @@ pub fn run(args: CornerArgs) -> Result<(), Failure> {
             "{path}: no steady turn at any speed asked for: {why}"
         )));
     }
+    let loads_csv = args.loads.output()?;
+    let loads = if args.loads.loads {
+        turn_loads(&model, &families)?
+    } else {
+        Vec::new()
+    };
+    if let Some(out) = &loads_csv {
+        let rows: Vec<(String, &Loads)> = loads
+            .iter()
+            .map(|(turn, speed, l)| (format!("{turn},{speed},"), l))
+            .collect();
+        loads_out::write_csv(out, "turn,speed,", &rows)?;
+    }
     if let Some(out) = &csv {
         let turns: Vec<&[SteadyTurn]> = families.iter().map(|f| &f.turns[..]).collect();
         out.write(|w| write_csv(&turns, w))
@@ -102,11 +133,22 @@ pub fn run(args: CornerArgs) -> Result<(), Failure> {
         written = plot(dir, &name, &families).map_err(Failure::analysis)?;
     }
     if args.vehicle.json {
-        let text =
-            serde_json::to_string_pretty(&report(&model, &families)).map_err(Failure::analysis)?;
+        let mut value =
+            serde_json::to_value(report(&model, &families)).map_err(Failure::analysis)?;
+        if let (true, Some(object)) = (args.loads.loads, value.as_object_mut()) {
+            let rows: Vec<serde_json::Value> = loads
+                .iter()
+                .map(|(turn, speed, l)| serde_json::json!({"turn": turn, "speed": speed, "loads": l}))
+                .collect();
+            object.insert("loads".into(), rows.into());
+        }
+        let text = serde_json::to_string_pretty(&value).map_err(Failure::analysis)?;
         say!("{text}");
     } else {
         table(&name, &families);
+        if args.loads.loads {
+            loads_out::magnitudes(&loads);
+        }
         if let Some(out) = &csv {
             say!("wrote {out}");
         }

@@ -8,6 +8,7 @@ mod diagnose_cmd;
 mod effects_cmd;
 mod files;
 mod identify_cmd;
+mod loads_out;
 mod modes_cmd;
 mod output;
 mod sensitivities;

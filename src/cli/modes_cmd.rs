@@ -1,16 +1,18 @@
 //! `wobble modes`: the eigenvalues of straight running at one speed, named, with mode shapes.
 
-use anyhow::anyhow;
 use clap::Args;
 use serde::Serialize;
+use wobble::analysis::cornering::SteadyTurn;
 use wobble::analysis::modes::ModeName;
-use wobble::analysis::sweep::{analyse_point, Root, SpeedModel, SpeedPoint};
+use wobble::analysis::sweep::{Root, SpeedPoint};
+use wobble::model::Loads;
+use wobble::{Model, Modes};
 
 use super::output::say;
 use super::sensitivities;
 use super::speeds::parse_speed;
 use super::turn_args::{describe, TurnArgs};
-use super::vehicle_analysis::{warn_about_speed, Loaded, SpeedModelTask, VehicleArgs};
+use super::vehicle_analysis::{warn_about_speed, Loaded, VehicleArgs};
 use super::Failure;
 
 /// Arguments of `wobble modes`.
@@ -48,27 +50,41 @@ pub struct ModesArgs {
     turn: TurnArgs,
 }
 
-/// `wobble modes` as a [`SpeedModelTask`]: the named point and the operating point in words.
-struct ModesTask {
-    speed: f64,
+/// The operating point in words.
+fn operating_words(turn: Option<&SteadyTurn>) -> String {
+    match turn {
+        None => describe(None),
+        Some(turn) => format!(
+            "steady turn R = {:.2} m, roll {:.2}°, steer {:.3}°, steer torque {:.3} N m",
+            turn.radius,
+            turn.roll.to_degrees(),
+            turn.steer.to_degrees(),
+            turn.steer_torque
+        ),
+    }
 }
 
-impl SpeedModelTask for ModesTask {
-    type Output = Result<(SpeedPoint, String), String>;
-    fn run<M: SpeedModel>(self, model: &M) -> Self::Output {
-        let (point, warm) = analyse_point(model, self.speed).map_err(|e| e.to_string())?;
-        let operating = match model.steady_turn(&warm) {
-            None => describe(None),
-            Some(turn) => format!(
-                "steady turn R = {:.2} m, roll {:.2}°, steer {:.3}°, steer torque {:.3} N m",
-                turn.radius,
-                turn.roll.to_degrees(),
-                turn.steer.to_degrees(),
-                turn.steer_torque
-            ),
-        };
-        Ok((point, operating))
-    }
+/// The loads at the operating point of a motorcycle (`None` for the benchmark bicycle): of
+/// the steady turn, or of the straight-running trim at `speed`.
+fn operating_loads(
+    loaded: &Loaded,
+    speed: f64,
+    turn: Option<&SteadyTurn>,
+) -> Result<Option<Loads>, Failure> {
+    let Model::Motorcycle(model) = loaded.model() else {
+        return Ok(None);
+    };
+    let (state, inputs) = match turn {
+        Some(t) => (t.state.clone(), t.inputs()),
+        None => {
+            let trim = loaded.trim(speed)?;
+            (trim.state.clone(), trim.inputs())
+        }
+    };
+    model
+        .loads(&state, &inputs)
+        .map(Some)
+        .map_err(Failure::analysis)
 }
 
 /// Runs `wobble modes`.
@@ -76,15 +92,8 @@ pub fn run(args: ModesArgs) -> Result<(), Failure> {
     let loaded = args.vehicle.load()?;
     warn_about_speed(&loaded.speed_warnings(args.speed));
     let turn = args.turn.turns(true)?[0];
-    let (point, operating) = loaded
-        .with_speed_model(turn, ModesTask { speed: args.speed })?
-        .map_err(|e| {
-            Failure::analysis(anyhow!(
-                "{} ({}): {e}",
-                args.vehicle.vehicle.display(),
-                describe(turn)
-            ))
-        })?;
+    let Modes { point, steady_turn } = loaded.modes(args.speed, turn)?;
+    let operating = operating_words(steady_turn.as_ref());
     let mut sensitivities = sensitivities::compute(
         &args.vehicle.vehicle,
         &args.vehicle.set,
@@ -103,6 +112,7 @@ pub fn run(args: ModesArgs) -> Result<(), Failure> {
     if args.vehicle.json {
         let mut report = report(&loaded, &point, &operating);
         report.sensitivities = sensitivities::report(&point, &sensitivities);
+        report.loads = operating_loads(&loaded, args.speed, steady_turn.as_ref())?;
         let text = serde_json::to_string_pretty(&report).map_err(Failure::input)?;
         say!("{text}");
     } else {
@@ -213,6 +223,9 @@ struct Report<'a> {
     frozen_states: &'a [String],
     linearization_error: f64,
     eigenvalues: Vec<Eigenvalue>,
+    /// The loads at the operating point (docs/loads.md); a motorcycle's only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    loads: Option<Loads>,
     #[serde(skip_serializing_if = "Vec::is_empty")]
     sensitivities: Vec<sensitivities::SensitivityReport<'a>>,
 }
@@ -259,5 +272,6 @@ fn report<'a>(loaded: &'a Loaded, point: &'a SpeedPoint, operating: &'a str) -> 
         linearization_error: point.linearization_error,
         eigenvalues,
         sensitivities: Vec::new(),
+        loads: None,
     }
 }

@@ -8,12 +8,15 @@ use wobble::analysis::trim::{straight_trim, trim_report, StraightTrim, TrimError
 use wobble::model::MotorcycleModel;
 
 use super::corner_cmd::turn_table;
+use super::files::Output;
+use super::loads_out::{self, loads_at, LoadsArgs};
 use super::output::{fixed, say};
 use super::speeds::parse_speed;
 use super::turn_args::TurnArgs;
 use super::vehicle_analysis::{warn_about_speed, VehicleArgs};
 use super::Failure;
 use wobble::analysis::turn_table::turn_report;
+use wobble::model::{Inputs, Loads};
 
 /// Arguments of `wobble trim`.
 ///
@@ -30,39 +33,83 @@ pub struct TrimArgs {
     speed: f64,
     #[command(flatten)]
     turn: TurnArgs,
+    #[command(flatten)]
+    loads: LoadsArgs,
 }
 
 /// `wobble trim --radius R | --lean-deg D`: the steady turn at the speed.
-fn steady(args: &TrimArgs, model: &MotorcycleModel, turn: Turn) -> Result<(), Failure> {
+fn steady(
+    args: &TrimArgs,
+    model: &MotorcycleModel,
+    turn: Turn,
+    csv: Option<&Output>,
+) -> Result<(), Failure> {
     let t = steady_turn(model, args.speed, turn)
         .map_err(|e| Failure::analysis(anyhow!("{}: {e}", args.vehicle.vehicle.display())))?;
+    let loads = loads_of(args, model, &t.state, &t.inputs(), csv)?;
     if args.vehicle.json {
-        let text =
-            serde_json::to_string_pretty(&turn_report(model, &t)).map_err(Failure::analysis)?;
-        say!("{text}");
+        say_json(&turn_report(model, &t), loads.as_ref())?;
     } else {
         turn_table(&model.spec.name, &t);
+        if let Some(l) = &loads {
+            loads_out::table(l);
+        }
     }
+    Ok(())
+}
+
+/// With `--loads`: the loads at the state (written to `--loads-csv` if given).
+fn loads_of(
+    args: &TrimArgs,
+    model: &MotorcycleModel,
+    x: &[f64],
+    inputs: &Inputs,
+    csv: Option<&Output>,
+) -> Result<Option<Loads>, Failure> {
+    if !args.loads.loads {
+        return Ok(None);
+    }
+    let loads = loads_at(model, x, inputs)?;
+    if let Some(out) = csv {
+        loads_out::write_csv(out, "", &[(String::new(), &loads)])?;
+    }
+    Ok(Some(loads))
+}
+
+/// The JSON `report`, with `loads` when given.
+fn say_json(report: &impl serde::Serialize, loads: Option<&Loads>) -> Result<(), Failure> {
+    let mut value = serde_json::to_value(report).map_err(Failure::analysis)?;
+    if let (Some(l), Some(object)) = (loads, value.as_object_mut()) {
+        object.insert(
+            "loads".into(),
+            serde_json::to_value(l).map_err(Failure::analysis)?,
+        );
+    }
+    let text = serde_json::to_string_pretty(&value).map_err(Failure::analysis)?;
+    say!("{text}");
     Ok(())
 }
 
 /// Runs `wobble trim`.
 pub fn run(args: TrimArgs) -> Result<(), Failure> {
+    let csv = args.loads.output()?;
     let model = args.vehicle.load_motorcycle("trim")?;
     warn_about_speed(&speed_warnings(&model, args.speed));
     if let Some(turn) = args.turn.turns(true)?[0] {
-        return steady(&args, &model, turn);
+        return steady(&args, &model, turn, csv.as_ref());
     }
     let trim = straight_trim(&model, args.speed).map_err(|e| match e {
         TrimError::InvalidSpeed(_) => Failure::input(e),
         e => Failure::analysis(anyhow!("{}: {e}", args.vehicle.vehicle.display())),
     })?;
+    let loads = loads_of(&args, &model, &trim.state, &trim.inputs(), csv.as_ref())?;
     if args.vehicle.json {
-        let text =
-            serde_json::to_string_pretty(&trim_report(&model, &trim)).map_err(Failure::input)?;
-        say!("{text}");
+        say_json(&trim_report(&model, &trim), loads.as_ref())?;
     } else {
         table(&model, &trim);
+        if let Some(l) = &loads {
+            loads_out::table(l);
+        }
     }
     Ok(())
 }

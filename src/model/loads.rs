@@ -117,10 +117,73 @@ pub struct Loads {
     pub base_residual: f64,
 }
 
+/// The header of the loads CSV ([`Loads::write_csv_rows`]).
+pub const CSV_HEADER: &str = "load,on,axes,x,y,z,fx,fy,fz,mx,my,mz";
+
 impl Loads {
     /// The load of the joint `name` (`steer`, `swingarm` …).
     pub fn joint(&self, name: &str) -> Option<&JointLoad> {
         self.joints.iter().find(|j| j.joint == name)
+    }
+
+    /// The loads as CSV rows under [`CSV_HEADER`], each after `lead` (a leading column with its
+    /// comma, or empty): `load` names it (a joint's coordinate name, `front_tyre`, `rear_tyre`,
+    /// `shock`, `upper_head_bearing`, `lower_head_bearing`), `on` the body it acts on, `axes`
+    /// `ground` or `joint` (a joint's load is given in both), x, y, z where it acts (m, ground
+    /// coordinates), the force (N) and the moment about that point (N m) in those axes.
+    pub fn write_csv_rows(&self, lead: &str, w: &mut dyn std::io::Write) -> std::io::Result<()> {
+        let mut row =
+            |load: &str, on: &str, axes: &str, at: &[f64; 3], f: &[f64; 3], m: &[f64; 3]| {
+                writeln!(
+                    w,
+                    "{lead}{load},{on},{axes},{},{},{},{},{},{},{},{},{}",
+                    at[0], at[1], at[2], f[0], f[1], f[2], m[0], m[1], m[2]
+                )
+            };
+        for j in &self.joints {
+            row(j.joint, &j.child, "ground", &j.origin, &j.force, &j.moment)?;
+            row(
+                j.joint,
+                &j.child,
+                "joint",
+                &j.origin,
+                &j.force_local,
+                &j.moment_local,
+            )?;
+        }
+        for t in &self.tyres {
+            let name = format!("{}_tyre", t.tyre);
+            let wheel = format!("{}_wheel", t.tyre);
+            row(&name, &wheel, "ground", &t.contact, &t.force, &t.moment)?;
+        }
+        let s = &self.shock;
+        row(
+            "shock",
+            "swingarm",
+            "ground",
+            &s.lower_mount,
+            &s.on_swingarm,
+            &[0.0; 3],
+        )?;
+        if let Some(b) = &self.head_bearings {
+            row(
+                "upper_head_bearing",
+                "steering_head",
+                "ground",
+                &b.upper_at,
+                &b.upper,
+                &[0.0; 3],
+            )?;
+            row(
+                "lower_head_bearing",
+                "steering_head",
+                "ground",
+                &b.lower_at,
+                &b.lower,
+                &[0.0; 3],
+            )?;
+        }
+        Ok(())
     }
 }
 

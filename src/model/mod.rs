@@ -74,7 +74,9 @@ use nalgebra::{Matrix3, Vector3};
 pub use curve::Curve;
 pub use elements::{AeroElement, SuspensionElement};
 pub use error::ModelError;
-pub use loads::{HeadBearings, JointLoad, Loads, ShockLoad, TyreLoad};
+pub use loads::{
+    HeadBearings, JointLoad, Loads, ShockLoad, TyreLoad, CSV_HEADER as LOADS_CSV_HEADER,
+};
 pub use state::{Inputs, Slot, StateEntry, StateLayout};
 pub use tyres::{scale_key, scaled_properties, ModelTyre};
 
