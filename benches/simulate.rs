@@ -35,6 +35,7 @@ fn main() {
         duration,
         rate: 200.0,
         cutoff: 10.0,
+        loads: false,
     };
     println!(
         "{:<28} {:>12} {:>12} {:>14}",

@@ -129,3 +129,93 @@ fn loads_csv_without_loads_is_a_usage_error() {
     assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
     assert!(text(&out.stderr).contains("--loads"));
 }
+
+#[test]
+fn a_run_records_its_loads_and_their_peaks() {
+    let dir = scratch("cli_loads", "simulate");
+    let csv = dir.join("loads.csv");
+    let csv_arg = csv.to_str().unwrap();
+    // the free response starts at the trim: its first sample's loads are the trim's, exactly
+    let run = json(&[
+        "simulate",
+        LIGHT,
+        "--maneuver",
+        "straight",
+        "--no-rider",
+        "--speed",
+        "15",
+        "--duration",
+        "0.5",
+        "--loads",
+        "--loads-csv",
+        csv_arg,
+        "--json",
+    ]);
+    let trim = json(&["trim", LIGHT, "--speed", "15", "--json", "--loads"]);
+    let body = std::fs::read_to_string(&csv).unwrap();
+    let first_head = body.lines().nth(1).unwrap();
+    assert!(
+        first_head.starts_with("0,steer,steering_head,ground,"),
+        "{first_head}"
+    );
+    let fz: f64 = first_head.split(',').nth(9).unwrap().parse().unwrap();
+    assert_eq!(fz, trim["loads"]["joints"][0]["force"][2].as_f64().unwrap());
+    // 101 samples of 15 rows under the header
+    assert_eq!(body.lines().count(), 1 + 101 * 15);
+    // the peaks are the largest |force| of the CSV's rows, at their times
+    let peaks = run["loads_peak"].as_array().expect("loads_peak");
+    let head = peaks.iter().find(|p| p["load"] == "steer").unwrap();
+    let largest = body
+        .lines()
+        .skip(1)
+        .filter(|l| l.contains(",steer,steering_head,ground,"))
+        .map(|l| {
+            let v: Vec<f64> = l
+                .split(',')
+                .skip(7)
+                .take(3)
+                .map(|x| x.parse().unwrap())
+                .collect();
+            (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+        })
+        .fold(0.0, f64::max);
+    assert!((head["force"].as_f64().unwrap() - largest).abs() < 1e-9 * largest);
+    assert_eq!(peaks.len(), 5 + 2, "five joints and the two bearings");
+}
+
+#[test]
+fn loads_of_a_run_refuse_too_many_samples_and_the_acceleration_sweep() {
+    let out = wobble(&[
+        "simulate",
+        LIGHT,
+        "--maneuver",
+        "straight",
+        "--speed",
+        "15",
+        "--duration",
+        "2000",
+        "--loads",
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("at most 2e5"),
+        "{}",
+        text(&out.stderr)
+    );
+    let out = wobble(&[
+        "simulate",
+        LIGHT,
+        "--maneuver",
+        "circle",
+        "--radius",
+        "50",
+        "--speed",
+        "10",
+        "--accel",
+        "0.5",
+        "--until-speed",
+        "12",
+        "--loads",
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+}

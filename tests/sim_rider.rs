@@ -30,6 +30,7 @@ fn ride_at(model: &MotorcycleModel, path: Path, speed: f64, duration: f64) -> Ri
         duration,
         rate: 100.0,
         cutoff: 10.0,
+        loads: false,
     };
     ride(model, &asked, record, Method::default()).expect("the ride runs")
 }

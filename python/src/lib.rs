@@ -179,6 +179,20 @@ impl Vehicle {
         json(&turn_report(model, &t))
     }
 
+    /// `loads` of `wobble trim --loads --json` at `speed` (straight running or a turn).
+    #[pyo3(signature = (speed, radius = None, lean_deg = None))]
+    fn loads_json(
+        &self,
+        py: Python<'_>,
+        speed: f64,
+        radius: Option<f64>,
+        lean_deg: Option<f64>,
+    ) -> PyResult<String> {
+        let turn = turn_of(radius, lean_deg)?;
+        let loads = py.detach(|| self.inner.loads(speed, turn)).map_err(raise)?;
+        json(&loads)
+    }
+
     /// The named eigenvalues and shapes at `speed` (straight running or a turn).
     #[pyo3(signature = (speed, radius = None, lean_deg = None))]
     fn modes(
@@ -537,6 +551,16 @@ impl Simulation {
     #[getter]
     fn stopped(&self) -> Option<String> {
         self.run.history.stopped.clone()
+    }
+
+    /// `loads_peak` of `wobble simulate --loads --json` (empty without `loads`).
+    fn load_peaks_json(&self) -> PyResult<String> {
+        json(&self.run.history.load_peaks())
+    }
+
+    /// Every sample's loads as JSON (a list; empty without `loads`).
+    fn loads_json(&self) -> PyResult<String> {
+        json(&self.run.history.loads)
     }
 
     /// The CSV `wobble simulate --out` writes for the same run, byte for byte.

@@ -161,3 +161,17 @@ def test_diagnose_is_the_cli_json(run):
     got = wobble.load(LIGHT).diagnose(MEASURED, effects=["frame-twist", "steer-damper"])
     assert got == json.loads(done.stdout)
     assert got["candidates"][0]["effect"] == "frame-twist"
+
+
+def test_loads_are_the_cli_json(run):
+    done = run("trim", LIGHT, "--speed", "12", "--radius", "50", "--json", "--loads")
+    assert done.returncode == 0, done.stderr
+    assert wobble.load(LIGHT).loads(12, radius=50) == json.loads(done.stdout)["loads"]
+    done = run(
+        "simulate", LIGHT, "--maneuver", "circle", "--speed", "12", "--radius", "50",
+        "--duration", "2", "--loads", "--json",
+    )
+    assert done.returncode == 0, done.stderr
+    sim = wobble.load(LIGHT).simulate("circle", 12, radius=50, duration=2, loads=True)
+    assert sim.load_peaks == json.loads(done.stdout)["loads_peak"]
+    assert len(sim.loads) == len(sim)

@@ -194,6 +194,15 @@ class Vehicle:
         > 0 leans into a left turn): the keys of ``wobble trim --radius R --json``."""
         return json.loads(self._native.steady_turn_json(float(speed), radius, lean_deg))
 
+    def loads(
+        self, speed: float, radius: Optional[float] = None, lean_deg: Optional[float] = None
+    ) -> Dict[str, Any]:
+        """The loads of the trim at ``speed`` (m/s) or of the steady turn of ``radius`` /
+        ``lean_deg``: ``joints`` (each joint's ``force`` N and ``moment`` N m on its child side,
+        ground axes, and in joint axes), ``tyres``, ``shock``, ``head_bearings`` — the ``loads``
+        of ``wobble trim --loads --json`` (docs/loads.md)."""
+        return json.loads(self._native.loads_json(float(speed), radius, lean_deg))
+
     def modes(
         self, speed: float, radius: Optional[float] = None, lean_deg: Optional[float] = None
     ) -> "Eigenvalues":
@@ -232,7 +241,8 @@ class Vehicle:
         or, with ``no_rider=True``, the free response. ``settings`` are the keys of a simulate
         study's ``[simulate]`` table: ``radius``, ``lead_in``, ``offset``, ``length``,
         ``lane_start`` (m), ``pulse`` ``[torque N m, duration s]``, ``duration`` (s), ``rate``
-        and ``cutoff`` (Hz), ``steady_part``."""
+        and ``cutoff`` (Hz), ``steady_part``, ``loads=True`` (every sample's loads:
+        :attr:`Simulation.loads`, :attr:`Simulation.load_peaks`)."""
         asked = {"maneuver": maneuver, "speed": float(speed)}
         for key, value in settings.items():
             asked[key] = [float(v) for v in value] if key == "pulse" else value
@@ -432,6 +442,17 @@ class Simulation:
     def stopped(self) -> Optional[str]:
         """Why the run ended before its end time, if it did."""
         return self._native.stopped
+
+    @property
+    def load_peaks(self) -> List[Dict[str, Any]]:
+        """With ``loads=True``: the largest force through each joint and bearing and when
+        (``load``, ``label``, ``force`` N, ``time`` s, ``components``)."""
+        return json.loads(self._native.load_peaks_json())
+
+    @property
+    def loads(self) -> List[Dict[str, Any]]:
+        """With ``loads=True``: every sample's loads (as :meth:`Vehicle.loads` gives them)."""
+        return json.loads(self._native.loads_json())
 
     def to_pandas(self) -> "Any":
         """A pandas DataFrame with the columns of ``wobble simulate --out``."""

@@ -15,7 +15,7 @@ use crate::analysis::running::{BicycleStraight, MotorcycleStraight, MotorcycleTu
 use crate::analysis::sweep::{analyse_point, sweep, SpeedModel, SpeedPoint, Sweep};
 use crate::analysis::trim::{straight_trim, StraightTrim, TrimError};
 use crate::measurement::Measurements;
-use crate::model::MotorcycleModel;
+use crate::model::{Loads, MotorcycleModel};
 use crate::sim::maneuver::SimError;
 use crate::sim::plan::{simulate, Asked, Simulation, Spelling};
 use crate::vehicle::{load_with_warnings, VehicleSpec};
@@ -67,7 +67,7 @@ pub struct DiagnoseOptions {
 ///
 /// Every analysis of the command line is a method: [`trim`](Vehicle::trim),
 /// [`steady_turn`](Vehicle::steady_turn), [`modes`](Vehicle::modes),
-/// [`sweep`](Vehicle::sweep), [`corner`](Vehicle::corner),
+/// [`sweep`](Vehicle::sweep), [`corner`](Vehicle::corner), [`loads`](Vehicle::loads),
 /// [`simulate`](Vehicle::simulate), [`compare`](Vehicle::compare) and
 /// [`diagnose`](Vehicle::diagnose). Units are SI (m, kg, s, rad, N); signs follow ISO 8855
 /// (roll > 0 leans right, steer > 0 turns the front left, a radius > 0 is a left turn).
@@ -270,6 +270,24 @@ impl Vehicle {
         check_speeds(&[speed])?;
         steady_turn(model, speed, turn)
             .map_err(|e| Error::analysis(anyhow!("{}: {e}", self.path.display())))
+    }
+
+    /// The loads at the straight-running trim at `speed` (m/s; `turn: None`) or the steady turn
+    /// `turn`: every joint's wrench, the tyre contacts, the shock, the steering-head bearings
+    /// (docs/loads.md).
+    pub fn loads(&self, speed: f64, turn: Option<Turn>) -> Result<Loads, Error> {
+        let model = self.motorcycle("trim")?;
+        let (state, inputs) = match turn {
+            None => {
+                let trim = self.trim(speed)?;
+                (trim.state.clone(), trim.inputs())
+            }
+            Some(t) => {
+                let turn = self.steady_turn(speed, t)?;
+                (turn.state.clone(), turn.inputs())
+            }
+        };
+        model.loads(&state, &inputs).map_err(Error::analysis)
     }
 
     /// The eigenvalues and mode shapes at `speed` (m/s) about straight running (`turn: None`)

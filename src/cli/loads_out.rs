@@ -1,5 +1,6 @@
-//! `--loads` and `--loads-csv` of `wobble trim` and `wobble corner`: the joint loads of the
-//! steady state (docs/loads.md) as a table, in the JSON and as CSV.
+//! `--loads` and `--loads-csv` of `wobble trim`, `wobble corner` and `wobble simulate`: the
+//! joint loads of a steady state or of every sample of a run (docs/loads.md) as a table, in
+//! the JSON and as CSV.
 
 use std::path::PathBuf;
 
@@ -16,11 +17,11 @@ pub struct LoadsArgs {
     /// Also give the loads: the wrench every joint transmits (steering head, fork sliders,
     /// axles, swingarm pivot, the joints effects add), the tyre contacts, the shock, and the
     /// steering-head bearings when `geometry.head_bearing_spacing` is given (docs/loads.md);
-    /// a table, or `loads` in the JSON.
+    /// a table, or `loads` in the JSON (of a simulation: at every sample, reported as peaks).
     #[arg(long)]
     pub loads: bool,
-    /// Write the loads as CSV (`-`: standard output): `[turn,speed,]load,on,axes,x,y,z,fx,fy,
-    /// fz,mx,my,mz` (m, N, N m; a joint's load in ground and in joint axes).
+    /// Write the loads as CSV (`-`: standard output): `[turn,speed,|time,]load,on,axes,x,y,z,
+    /// fx,fy,fz,mx,my,mz` (m, N, N m; a joint's load in ground and in joint axes).
     #[arg(long, value_name = "LOADS.csv", requires = "loads")]
     pub loads_csv: Option<PathBuf>,
 }
@@ -163,5 +164,31 @@ pub fn magnitudes(rows: &[(String, f64, Loads)]) {
             ));
         }
         say!("{line}");
+    }
+}
+
+/// The largest force through each joint and bearing over a run, and when.
+pub fn peaks(peaks: &[wobble::sim::history::LoadPeak]) {
+    say!("");
+    say!("peak loads over the run (|force|, N; components in axes turned with the heading):");
+    say!(
+        "{:<22} {:>10} {:>9} {:>9} {:>9} {:>9}",
+        "joint",
+        "|F| (N)",
+        "at t (s)",
+        "Fx",
+        "Fy",
+        "Fz"
+    );
+    for p in peaks {
+        say!(
+            "{:<22} {:>10.1} {:>9.3} {:>9.1} {:>9.1} {:>9.1}",
+            p.label,
+            p.force,
+            p.time,
+            p.components[0],
+            p.components[1],
+            p.components[2]
+        );
     }
 }

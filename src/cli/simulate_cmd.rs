@@ -12,6 +12,7 @@ use wobble::sim::plan::{
 };
 
 use super::files::{check_directory, Output};
+use super::loads_out::{self, LoadsArgs};
 use super::output::say;
 use super::vehicle_analysis::VehicleArgs;
 use super::Failure;
@@ -106,6 +107,11 @@ pub struct SimulateArgs {
     /// torque raw and filtered, steer angle, roll over time) and `path`.
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    /// `--loads`: the loads at every sample (docs/loads.md), their peak per joint in the report
+    /// (`loads_peak` in the JSON) and, with `--plot`, the `loads` figure; `--loads-csv`: every
+    /// sample's loads, `time,` first (at most 200 000 samples).
+    #[command(flatten)]
+    pub loads: LoadsArgs,
 }
 
 /// A simulation error as a failure: bad settings are input (exit 2), the rest analysis (1).
@@ -182,6 +188,7 @@ impl SimulateArgs {
             rate: Some(self.rate),
             cutoff: Some(self.cutoff),
             steady_part: Some(self.steady_part),
+            loads: self.loads.loads,
         }
     }
 }
@@ -193,6 +200,21 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         .check(Spelling::Flag)
         .map_err(simulate_failure)?;
     check_accel(&args)?;
+    let loads_csv = args.loads.output()?;
+    if args.loads.loads && !args.accel.is_empty() {
+        return Err(Failure::input(anyhow!(
+            "--loads goes with one run, not with --accel"
+        )));
+    }
+    if args.loads.loads && args.duration * args.rate > MAX_LOAD_SAMPLES {
+        return Err(Failure::input(anyhow!(
+            "--loads records every sample's loads: --duration {} at --rate {} is {:.3e} \
+             samples, at most {MAX_LOAD_SAMPLES:.0e}",
+            num(args.duration),
+            num(args.rate),
+            args.duration * args.rate
+        )));
+    }
     let out = args
         .out
         .as_deref()
@@ -262,10 +284,29 @@ pub fn run(args: SimulateArgs) -> Result<(), Failure> {
         {
             eprintln!("wrote {}", path.display());
         }
+        if args.loads.loads {
+            for path in wobble::plot::write_load_histories(&title, history, dir)
+                .map_err(Failure::analysis)?
+            {
+                eprintln!("wrote {}", path.display());
+            }
+        }
+    }
+    if let Some(out) = &loads_csv {
+        let rows: Vec<(String, &wobble::model::Loads)> = history
+            .samples
+            .iter()
+            .zip(&history.loads)
+            .map(|(s, l)| (format!("{},", s[0]), l))
+            .collect();
+        loads_out::write_csv(out, "time,", &rows)?;
     }
     report(&args, &plan, &run);
     interrupted()
 }
+
+/// Most samples a run with `--loads` may record (each keeps every joint's wrench).
+const MAX_LOAD_SAMPLES: f64 = 2e5;
 
 /// Exit 130 after a Ctrl-C that stopped the simulation (what it computed is written).
 fn interrupted() -> Result<(), Failure> {
@@ -373,6 +414,9 @@ fn report(args: &SimulateArgs, plan: &Plan, run: &Simulation) {
             json["torque_limited"] = serde_json::json!(limited);
             json["design"] = serde_json::to_value(design).expect("plain values");
         }
+        if args.loads.loads {
+            json["loads_peak"] = serde_json::to_value(h.load_peaks()).expect("plain values");
+        }
         say!(
             "{}",
             serde_json::to_string_pretty(&json).expect("plain values")
@@ -412,6 +456,9 @@ fn report(args: &SimulateArgs, plan: &Plan, run: &Simulation) {
                 s.speed_error,
                 s.speed_error_max,
             );
+        }
+        if args.loads.loads {
+            loads_out::peaks(&h.load_peaks());
         }
     }
 }

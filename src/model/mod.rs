@@ -379,6 +379,13 @@ impl MotorcycleModel {
         Ok(())
     }
 
+    /// The reduced state of a full state (the ignorable positions left out).
+    pub fn reduced_from_full(&self, x: &[f64]) -> Vec<f64> {
+        (0..self.layout.len())
+            .map(|k| x[self.layout.full_index(k)])
+            .collect()
+    }
+
     /// The full state of a reduced state (the ignorable positions zero).
     pub fn full_from_reduced(&self, xr: &[f64]) -> Vec<f64> {
         let mut x = vec![0.0; self.layout.full_len()];

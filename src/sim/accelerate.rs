@@ -143,6 +143,7 @@ pub fn accelerate_on_circle(
                 duration: SETTLE + (to - from) / accel + HOLD,
                 rate,
                 cutoff,
+                loads: false,
             };
             let ridden = ride(model, &one, record, method)?;
             let torque = torque_at_speeds(&ridden, &speeds);

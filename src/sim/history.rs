@@ -137,6 +137,9 @@ pub struct TimeHistory {
     pub rate: f64,
     /// Why the run ended before its end time, if it did.
     pub stopped: Option<String>,
+    /// The loads at every sample when the run recorded them ([`super::maneuver::Record::loads`]),
+    /// else empty; in axes turned with the heading (x forward, y left, z up).
+    pub loads: Vec<crate::model::Loads>,
 }
 
 /// The column of the channel `name` in a [`Sample`].
@@ -182,5 +185,68 @@ impl TimeHistory {
             writeln!(out, "{}", row.join(","))?;
         }
         Ok(())
+    }
+}
+
+/// The largest load of one joint (or bearing) over a run.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LoadPeak {
+    /// The joint's coordinate name, or `upper_head_bearing` / `lower_head_bearing`.
+    pub load: String,
+    /// What it is, in words.
+    pub label: String,
+    /// Largest |force| over the run (N).
+    pub force: f64,
+    /// When (s).
+    pub time: f64,
+    /// The force then (N; axes turned with the heading).
+    pub components: [f64; 3],
+}
+
+impl TimeHistory {
+    /// The largest force through every joint and steering-head bearing over the run, with when
+    /// it occurred; empty when the run did not record its loads.
+    pub fn load_peaks(&self) -> Vec<LoadPeak> {
+        let Some(first) = self.loads.first() else {
+            return Vec::new();
+        };
+        let norm = |f: &[f64; 3]| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+        let mut peaks: Vec<LoadPeak> = first
+            .joints
+            .iter()
+            .map(|j| LoadPeak {
+                load: j.joint.to_string(),
+                label: j.label.clone(),
+                force: f64::NEG_INFINITY,
+                time: f64::NAN,
+                components: [f64::NAN; 3],
+            })
+            .collect();
+        if first.head_bearings.is_some() {
+            for (load, label) in [
+                ("upper_head_bearing", "upper head bearing"),
+                ("lower_head_bearing", "lower head bearing"),
+            ] {
+                peaks.push(LoadPeak {
+                    load: load.into(),
+                    label: label.into(),
+                    force: f64::NEG_INFINITY,
+                    time: f64::NAN,
+                    components: [f64::NAN; 3],
+                });
+            }
+        }
+        for (sample, loads) in self.samples.iter().zip(&self.loads) {
+            let bearings = loads.head_bearings.iter().flat_map(|b| [b.upper, b.lower]);
+            let forces = loads.joints.iter().map(|j| j.force).chain(bearings);
+            for (peak, f) in peaks.iter_mut().zip(forces) {
+                if norm(&f) > peak.force {
+                    peak.force = norm(&f);
+                    peak.time = sample[0];
+                    peak.components = f;
+                }
+            }
+        }
+        peaks
     }
 }

@@ -10,7 +10,7 @@ use super::integrate::{integrate, Flow, IntegrateError, Method};
 use super::path::Path;
 use super::vehicles::{OpenLoop, Rider, Riding};
 use crate::analysis::trim::{straight_trim, TrimError};
-use crate::model::{Inputs, ModelError, MotorcycleModel};
+use crate::model::{Inputs, Loads, ModelError, MotorcycleModel};
 
 /// Time the pulse starts (s): the record shows the trim before it.
 pub const PULSE_START: f64 = 0.1;
@@ -70,6 +70,8 @@ pub struct Record {
     pub rate: f64,
     /// Cut-off of `steer_torque_filtered` (Hz; below rate/2).
     pub cutoff: f64,
+    /// Also record the loads at every sample ([`TimeHistory::loads`], docs/loads.md).
+    pub loads: bool,
 }
 
 impl Default for Record {
@@ -79,6 +81,7 @@ impl Default for Record {
             duration: 5.0,
             rate: 200.0,
             cutoff: 10.0,
+            loads: false,
         }
     }
 }
@@ -127,10 +130,13 @@ pub fn free_response(
     )
 }
 
+/// What a run recorded: its samples and, when asked, the loads at each.
+pub(super) type Recorded = (Vec<Sample>, Vec<Loads>);
+
 /// The samples and the filtered torque into a history.
 pub(super) fn finish(
     description: String,
-    samples: Vec<Sample>,
+    (samples, loads): Recorded,
     stopped: Option<String>,
     record: Record,
 ) -> Result<TimeHistory, SimError> {
@@ -139,6 +145,7 @@ pub(super) fn finish(
         samples,
         rate: record.rate,
         stopped,
+        loads,
     };
     history
         .filter_steer_torque(record.cutoff)
@@ -152,6 +159,7 @@ pub(super) fn check_record(record: &Record) -> Result<(), SimError> {
         duration,
         rate,
         cutoff,
+        ..
     } = *record;
     if rate > 2.0 * cutoff && cutoff > 0.0 && duration > 0.0 && duration.is_finite() {
         Ok(())
@@ -176,11 +184,12 @@ pub(super) fn record_run<R: Rider>(
     record: Record,
     method: Method,
     observe: impl Fn(f64, &[f64], &[f64]) -> (Inputs, f64, f64, f64),
-) -> Result<(Vec<Sample>, Option<String>), SimError> {
+) -> Result<(Recorded, Option<String>), SimError> {
     let mut sim = Riding::new(model, rider);
     let n = sim.model_len();
     let probe = Probe::of(model);
     let mut samples = Vec::new();
+    let mut loads = Vec::new();
     let mut fallen = None;
     let result = integrate(
         &mut sim,
@@ -194,6 +203,15 @@ pub(super) fn record_run<R: Rider>(
             let (inputs, speed, roll, path_error) = observe(t, xm, z);
             samples.push(probe.sample(t, xm, &inputs, path_error, (speed, roll)));
             super::watch::sampled();
+            if record.loads {
+                match model.loads(&model.reduced_from_full(xm), &inputs) {
+                    Ok(l) => loads.push(l),
+                    Err(e) => {
+                        fallen = Some(format!("at t = {t:.3} s the loads failed: {e}"));
+                        return Flow::Stop;
+                    }
+                }
+            }
             if super::watch::stop_requested() {
                 fallen = Some(format!("at t = {t:.3} s: interrupted"));
                 Flow::Stop
@@ -217,5 +235,9 @@ pub(super) fn record_run<R: Rider>(
         Err(e) if samples.len() > 1 => Some(e.to_string()),
         Err(e) => return Err(e.into()),
     };
-    Ok((samples, stopped))
+    if record.loads {
+        // a sample whose loads failed ended the run: both lists end together
+        samples.truncate(loads.len());
+    }
+    Ok(((samples, loads), stopped))
 }

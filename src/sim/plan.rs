@@ -75,6 +75,9 @@ pub struct Asked {
     pub cutoff: Option<f64>,
     /// The steady summary's fraction of the run (default 0.25).
     pub steady_part: Option<f64>,
+    /// Record the loads at every sample (docs/loads.md).
+    #[serde(default)]
+    pub loads: bool,
 }
 
 /// How a message names a setting: as `wobble simulate`'s flag or as a study's key.
@@ -198,6 +201,7 @@ impl Asked {
             duration: self.duration.unwrap_or(DURATION),
             rate: self.rate.unwrap_or(RATE),
             cutoff: self.cutoff.unwrap_or(CUTOFF),
+            loads: self.loads,
         };
         check_record(&record, s)?;
         Ok(Plan {
@@ -313,6 +317,7 @@ fn check_record(record: &Record, s: Spelling) -> Result<(), SimError> {
         duration,
         rate,
         cutoff,
+        ..
     } = *record;
     if !(duration.is_finite() && duration > 0.0) {
         return Err(bad(format!(
