@@ -219,3 +219,37 @@ fn loads_of_a_run_refuse_too_many_samples_and_the_acceleration_sweep() {
     ]);
     assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
 }
+
+#[test]
+fn trim_draws_the_loads_as_bars() {
+    let dir = scratch("cli_loads", "bars");
+    let out = wobble(&[
+        "trim",
+        LIGHT,
+        "--speed",
+        "12",
+        "--radius",
+        "50",
+        "--loads",
+        "--plot",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    for ext in ["png", "svg"] {
+        let size = std::fs::metadata(dir.join(format!("loads.{ext}")))
+            .expect("written")
+            .len();
+        assert!(size > 10_000, "loads.{ext}: {size} bytes");
+    }
+    let svg = std::fs::read_to_string(dir.join("loads.svg")).unwrap();
+    assert!(svg.contains("steering head") && svg.contains("lower bearing"));
+    let bad = wobble(&[
+        "trim",
+        LIGHT,
+        "--speed",
+        "12",
+        "--plot",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(bad.status.code(), Some(2), "--plot needs --loads");
+}

@@ -8,15 +8,17 @@ use wobble::analysis::trim::{straight_trim, trim_report, StraightTrim, TrimError
 use wobble::model::MotorcycleModel;
 
 use super::corner_cmd::turn_table;
-use super::files::Output;
+use super::files::{check_directory, Output};
 use super::loads_out::{self, loads_at, LoadsArgs};
 use super::output::{fixed, say};
 use super::speeds::parse_speed;
-use super::turn_args::TurnArgs;
+use super::turn_args::{describe, TurnArgs};
 use super::vehicle_analysis::{warn_about_speed, VehicleArgs};
 use super::Failure;
+use std::path::PathBuf;
 use wobble::analysis::turn_table::turn_report;
 use wobble::model::{Inputs, Loads};
+use wobble::plot::write_load_bars;
 
 /// Arguments of `wobble trim`.
 ///
@@ -35,6 +37,10 @@ pub struct TrimArgs {
     turn: TurnArgs,
     #[command(flatten)]
     loads: LoadsArgs,
+    /// With `--loads`: write the `loads` figure (PNG and SVG) into this directory, the force
+    /// and moment components of every joint, tyre and bearing as bars.
+    #[arg(long, value_name = "DIR", requires = "loads")]
+    plot: Option<PathBuf>,
 }
 
 /// `wobble trim --radius R | --lean-deg D`: the steady turn at the speed.
@@ -46,7 +52,7 @@ fn steady(
 ) -> Result<(), Failure> {
     let t = steady_turn(model, args.speed, turn)
         .map_err(|e| Failure::analysis(anyhow!("{}: {e}", args.vehicle.vehicle.display())))?;
-    let loads = loads_of(args, model, &t.state, &t.inputs(), csv)?;
+    let loads = loads_of(args, model, (&t.state, &t.inputs()), Some(turn), csv)?;
     if args.vehicle.json {
         say_json(&turn_report(model, &t), loads.as_ref())?;
     } else {
@@ -58,12 +64,13 @@ fn steady(
     Ok(())
 }
 
-/// With `--loads`: the loads at the state (written to `--loads-csv` if given).
+/// With `--loads`: the loads at the state `(x, inputs)` of straight running or `turn` (written
+/// to `--loads-csv` and drawn into `--plot` if given).
 fn loads_of(
     args: &TrimArgs,
     model: &MotorcycleModel,
-    x: &[f64],
-    inputs: &Inputs,
+    (x, inputs): (&[f64], &Inputs),
+    turn: Option<Turn>,
     csv: Option<&Output>,
 ) -> Result<Option<Loads>, Failure> {
     if !args.loads.loads {
@@ -72,6 +79,17 @@ fn loads_of(
     let loads = loads_at(model, x, inputs)?;
     if let Some(out) = csv {
         loads_out::write_csv(out, "", &[(String::new(), &loads)])?;
+    }
+    if let Some(dir) = &args.plot {
+        let title = format!(
+            "{}, {} at {} m/s",
+            model.spec.name,
+            describe(turn),
+            args.speed
+        );
+        for path in write_load_bars(&title, &loads, dir).map_err(Failure::analysis)? {
+            eprintln!("wrote {}", path.display());
+        }
     }
     Ok(Some(loads))
 }
@@ -93,6 +111,9 @@ fn say_json(report: &impl serde::Serialize, loads: Option<&Loads>) -> Result<(),
 /// Runs `wobble trim`.
 pub fn run(args: TrimArgs) -> Result<(), Failure> {
     let csv = args.loads.output()?;
+    if let Some(dir) = &args.plot {
+        check_directory(dir).map_err(Failure::input)?;
+    }
     let model = args.vehicle.load_motorcycle("trim")?;
     warn_about_speed(&speed_warnings(&model, args.speed));
     if let Some(turn) = args.turn.turns(true)?[0] {
@@ -102,7 +123,13 @@ pub fn run(args: TrimArgs) -> Result<(), Failure> {
         TrimError::InvalidSpeed(_) => Failure::input(e),
         e => Failure::analysis(anyhow!("{}: {e}", args.vehicle.vehicle.display())),
     })?;
-    let loads = loads_of(&args, &model, &trim.state, &trim.inputs(), csv.as_ref())?;
+    let loads = loads_of(
+        &args,
+        &model,
+        (&trim.state, &trim.inputs()),
+        None,
+        csv.as_ref(),
+    )?;
     if args.vehicle.json {
         say_json(&trim_report(&model, &trim), loads.as_ref())?;
     } else {

@@ -26,6 +26,7 @@ mod geometry;
 mod layout;
 pub mod ledger;
 mod legend;
+mod loads;
 pub mod modes;
 mod palette;
 mod render;
@@ -45,11 +46,12 @@ pub use figure::{
     Shade, ShadeAxis, Style,
 };
 pub use ledger::{ledger_panels, write_ledger, LedgerStep};
+pub use loads::{write_load_bars, write_load_histories};
 pub use modes::{
     sweep_figures, write_sweep_figures, ModeCurve, ModePoint, ModeShape, ShapeComponent,
 };
 pub use render::{render, render_stack};
-pub use simulation::{write_accel_figure, write_load_histories, write_simulation_figures};
+pub use simulation::{write_accel_figure, write_simulation_figures};
 pub use sweep::{write_tracked_sweep, write_turn_comparison};
 pub use tyre::{tyre_figures, TyreInfo};
 pub use variants::{mode_real_parts, variant_panels, write_variants};

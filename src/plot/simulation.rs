@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::figure::{Align, Figure, LegendPos, Line, Marker, Series};
+use super::figure::{Figure, LegendPos, Line, Marker, Series};
 use super::render::{render, render_stack};
 use super::PlotError;
 use crate::sim::accelerate::AccelSweep;
@@ -61,79 +61,6 @@ pub fn write_simulation_figures(
     ));
     written.extend(render(&path, dir, "path")?);
     Ok(written)
-}
-
-/// Writes `<dir>/loads.{png,svg}` for a run that recorded its loads: the size of the force
-/// through every joint over time, the steering head's force components with its peak marked,
-/// and, when the file gives their spacing, the two steering-head bearings; nothing for a run
-/// without loads.
-pub fn write_load_histories(
-    title: &str,
-    history: &TimeHistory,
-    dir: &Path,
-) -> Result<Vec<PathBuf>, PlotError> {
-    let Some(first) = history.loads.first() else {
-        return Ok(Vec::new());
-    };
-    let time: Vec<f64> = history.samples.iter().map(|s| s[0]).collect();
-    let norm = |f: &[f64; 3]| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
-    let over_time = |value: &dyn Fn(&crate::model::Loads) -> f64| -> Vec<(f64, f64)> {
-        time.iter()
-            .zip(&history.loads)
-            .map(|(t, l)| (*t, value(l)))
-            .collect()
-    };
-    let panel = |heading: &str, y: &str| {
-        let mut fig = Figure::new(heading, "Time (s)", y).with_legend(LegendPos::Best, None);
-        fig.size = PANEL;
-        fig
-    };
-    let mut joints = panel(&format!("{title}: force through each joint"), "|force| (N)")
-        .with_subtitle(history.description.clone());
-    for (k, j) in first.joints.iter().enumerate() {
-        joints.push(Series::line(
-            j.label.clone(),
-            over_time(&|l| norm(&l.joints[k].force)),
-        ));
-    }
-    let mut panels = vec![joints];
-    if let Some(head) = first.joints.iter().position(|j| j.joint == "steer") {
-        let mut fig = panel(
-            "Steering head: force on the head from the frame (axes turned with the heading)",
-            "Force (N)",
-        );
-        for (c, name) in ["Fx", "Fy", "Fz"].iter().enumerate() {
-            fig.push(Series::line(*name, over_time(&|l| l.joints[head].force[c])));
-        }
-        let peak = history.load_peaks().into_iter().find(|p| p.load == "steer");
-        if let Some(p) = peak {
-            fig.push(
-                Series::line("|F|", over_time(&|l| norm(&l.joints[head].force)))
-                    .with_line(Line::Dashed)
-                    .with_width(1.5),
-            );
-            fig.push(Series::scatter("", vec![(p.time, p.force)], Marker::Circle));
-            fig.note(
-                (p.time, p.force),
-                (8.0, -8.0),
-                Align::Left,
-                format!("peak {:.0} N at {:.2} s", p.force, p.time),
-            );
-        }
-        panels.push(fig);
-    }
-    if first.head_bearings.is_some() {
-        let mut fig = panel("Steering-head bearings", "|force| (N)");
-        let bearing = |l: &crate::model::Loads, upper: bool| {
-            l.head_bearings
-                .as_ref()
-                .map_or(f64::NAN, |b| norm(if upper { &b.upper } else { &b.lower }))
-        };
-        fig.push(Series::line("upper", over_time(&|l| bearing(l, true))));
-        fig.push(Series::line("lower", over_time(&|l| bearing(l, false))));
-        panels.push(fig);
-    }
-    render_stack(&panels, dir, "loads")
 }
 
 /// Writes `<dir>/accel-torque.{png,svg}`: the filtered steer torque against speed for each
