@@ -749,6 +749,12 @@ fn study_cases() -> Vec<Case> {
     let syntax = sweep("[[variant]\nname = \"a\"\n");
     let unknown_kind = study("bode", ONE_VARIANT);
     vec![
+        // a study file that never ends (read with the other inputs' size cap and file check)
+        case(K, "study-file-is-a-device", &["study", "/dev/zero", "--out", "out"])
+            .says(&["/dev/zero", "not a regular file"]),
+        case(K, "study-file-is-not-utf8", &run)
+            .file("s.toml", b"name = \"\xff\xfe\"\n")
+            .says(&["s.toml", "UTF-8"]),
         case(K, "study-unknown-kind", &run)
             .file("s.toml", &unknown_kind)
             .kept("out/summary.md")

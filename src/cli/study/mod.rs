@@ -164,9 +164,11 @@ impl Context<'_> {
 
 /// Runs `wobble study` (with `--shard`, one part of it).
 pub fn run(args: StudyArgs) -> Result<(), Failure> {
-    let text = std::fs::read_to_string(&args.study)
-        .with_context(|| format!("{}: cannot read the study file", args.study.display()))
-        .map_err(Failure::input)?;
+    // as every other input: a regular file, UTF-8, at most MAX_DESCRIPTION_BYTES
+    let text =
+        wobble::input_file::read_text(&args.study, wobble::input_file::MAX_DESCRIPTION_BYTES)
+            .with_context(|| format!("{}: cannot read the study file", args.study.display()))
+            .map_err(Failure::input)?;
     let (file, variants) = read_study(&args.study, &text)?;
     if args.shard.is_some() && !SHARDED_KINDS.contains(&file.kind.as_str()) {
         return Err(Failure::input(anyhow!(
