@@ -62,16 +62,22 @@ pub fn parse_speeds(text: &str) -> Result<Speeds, String> {
     } else {
         text.split(',').map(number).collect::<Result<_, _>>()?
     };
+    check_speeds(&speeds)?;
+    Ok(Speeds(speeds))
+}
+
+/// Speeds as an analysis takes them: at least one, each a forward speed, finite and > 0 (m/s).
+pub fn check_speeds(speeds: &[f64]) -> Result<(), String> {
     if speeds.is_empty() {
         return Err("no speeds".into());
     }
-    if let Some(bad) = speeds.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
-        return Err(format!(
+    match speeds.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+        Some(bad) => Err(format!(
             "speed {bad} m/s: speeds are forward speeds, finite and > 0 (a machine running \
              backwards is not modelled)"
-        ));
+        )),
+        None => Ok(()),
     }
-    Ok(Speeds(speeds))
 }
 
 /// `--speed`: one forward speed (m/s), finite and > 0.

@@ -446,15 +446,7 @@ pub fn simulate_error(e: SimError) -> Error {
     }
 }
 
-/// Speeds must be given, finite and > 0 (m/s).
+/// Speeds must be given, finite and > 0 (m/s), as `--speeds` takes them.
 fn check_speeds(speeds: &[f64]) -> Result<(), Error> {
-    if speeds.is_empty() {
-        return Err(Error::input(anyhow!("no speeds given (m/s)")));
-    }
-    match speeds.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
-        Some(v) => Err(Error::input(anyhow!(
-            "speed {v}: speeds must be finite and > 0 (m/s)"
-        ))),
-        None => Ok(()),
-    }
+    crate::speeds::check_speeds(speeds).map_err(|e| Error::input(anyhow!(e)))
 }

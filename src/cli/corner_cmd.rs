@@ -6,8 +6,7 @@ use std::path::{Path, PathBuf};
 use anyhow::anyhow;
 use clap::Args;
 use serde::Serialize;
-use wobble::analysis::cornering::{turn_families, SteadyTurn, Turn, TurnFamily, TurnStop};
-use wobble::analysis::operating::speed_warnings;
+use wobble::analysis::cornering::{SteadyTurn, Turn, TurnFamily, TurnStop};
 use wobble::analysis::turn_table::{
     self, row, row_report, TurnReport, COLUMNS, CONVENTIONS, UNITS,
 };
@@ -93,26 +92,17 @@ pub fn run(args: CornerArgs) -> Result<(), Failure> {
             ))
         })?;
     let csv = check_outputs(args.csv.as_deref(), args.plot.as_deref(), args.vehicle.json)?;
-    let model = args.vehicle.load_motorcycle("corner")?;
+    let loads_csv = args.loads.output()?;
+    let vehicle = args.vehicle.load()?;
+    let model = vehicle.motorcycle("corner")?;
     for v in args.speeds.bounds() {
-        warn_about_speed(&speed_warnings(&model, v));
+        warn_about_speed(&vehicle.speed_warnings(v));
     }
     let name = model.spec.name.clone();
-    let families = turn_families(&model, &turns, &args.speeds.0);
+    let families = vehicle.corner(&turns, &args.speeds.0)?;
     let path = args.vehicle.vehicle.display();
-    if families.iter().all(|f| f.turns.is_empty()) {
-        let why = families
-            .iter()
-            .filter_map(|f| f.stopped.as_ref().map(|s| s.error.to_string()))
-            .collect::<Vec<_>>()
-            .join("; ");
-        return Err(Failure::analysis(anyhow!(
-            "{path}: no steady turn at any speed asked for: {why}"
-        )));
-    }
-    let loads_csv = args.loads.output()?;
     let loads = if args.loads.loads {
-        turn_loads(&model, &families)?
+        turn_loads(model, &families)?
     } else {
         Vec::new()
     };
@@ -134,7 +124,7 @@ pub fn run(args: CornerArgs) -> Result<(), Failure> {
     }
     if args.vehicle.json {
         let mut value =
-            serde_json::to_value(report(&model, &families)).map_err(Failure::analysis)?;
+            serde_json::to_value(report(model, &families)).map_err(Failure::analysis)?;
         if let (true, Some(object)) = (args.loads.loads, value.as_object_mut()) {
             let rows: Vec<serde_json::Value> = loads
                 .iter()

@@ -74,17 +74,14 @@ fn operating_loads(
     let Model::Motorcycle(model) = loaded.model() else {
         return Ok(None);
     };
-    let (state, inputs) = match turn {
-        Some(t) => (t.state.clone(), t.inputs()),
-        None => {
-            let trim = loaded.trim(speed)?;
-            (trim.state.clone(), trim.inputs())
-        }
-    };
-    model
-        .loads(&state, &inputs)
-        .map(Some)
-        .map_err(Failure::analysis)
+    match turn {
+        // the steady turn the modes were found about, not solved again
+        Some(t) => model
+            .loads(&t.state, &t.inputs())
+            .map_err(Failure::analysis),
+        None => Ok(loaded.loads(speed, None)?),
+    }
+    .map(Some)
 }
 
 /// Runs `wobble modes`.

@@ -1,10 +1,8 @@
 //! `wobble trim`: the straight-running equilibrium of a motorcycle at one speed.
 
-use anyhow::anyhow;
 use clap::Args;
-use wobble::analysis::cornering::{steady_turn, Turn};
-use wobble::analysis::operating::speed_warnings;
-use wobble::analysis::trim::{straight_trim, trim_report, StraightTrim, TrimError};
+use wobble::analysis::cornering::Turn;
+use wobble::analysis::trim::{trim_report, StraightTrim};
 use wobble::model::MotorcycleModel;
 
 use super::corner_cmd::turn_table;
@@ -13,7 +11,7 @@ use super::loads_out::{self, loads_at, LoadsArgs};
 use super::output::{fixed, say};
 use super::speeds::parse_speed;
 use super::turn_args::{describe, TurnArgs};
-use super::vehicle_analysis::{warn_about_speed, VehicleArgs};
+use super::vehicle_analysis::{warn_about_speed, Loaded, VehicleArgs};
 use super::Failure;
 use std::path::PathBuf;
 use wobble::analysis::turn_table::turn_report;
@@ -46,12 +44,12 @@ pub struct TrimArgs {
 /// `wobble trim --radius R | --lean-deg D`: the steady turn at the speed.
 fn steady(
     args: &TrimArgs,
-    model: &MotorcycleModel,
+    vehicle: &Loaded,
     turn: Turn,
     csv: Option<&Output>,
 ) -> Result<(), Failure> {
-    let t = steady_turn(model, args.speed, turn)
-        .map_err(|e| Failure::analysis(anyhow!("{}: {e}", args.vehicle.vehicle.display())))?;
+    let model = vehicle.motorcycle("trim")?;
+    let t = vehicle.steady_turn(args.speed, turn)?;
     let loads = loads_of(args, model, (&t.state, &t.inputs()), Some(turn), csv)?;
     if args.vehicle.json {
         say_json(&turn_report(model, &t), loads.as_ref())?;
@@ -114,26 +112,24 @@ pub fn run(args: TrimArgs) -> Result<(), Failure> {
     if let Some(dir) = &args.plot {
         check_directory(dir).map_err(Failure::input)?;
     }
-    let model = args.vehicle.load_motorcycle("trim")?;
-    warn_about_speed(&speed_warnings(&model, args.speed));
+    let vehicle = args.vehicle.load()?;
+    let model = vehicle.motorcycle("trim")?;
+    warn_about_speed(&vehicle.speed_warnings(args.speed));
     if let Some(turn) = args.turn.turns(true)?[0] {
-        return steady(&args, &model, turn, csv.as_ref());
+        return steady(&args, &vehicle, turn, csv.as_ref());
     }
-    let trim = straight_trim(&model, args.speed).map_err(|e| match e {
-        TrimError::InvalidSpeed(_) => Failure::input(e),
-        e => Failure::analysis(anyhow!("{}: {e}", args.vehicle.vehicle.display())),
-    })?;
+    let trim = vehicle.trim(args.speed)?;
     let loads = loads_of(
         &args,
-        &model,
+        model,
         (&trim.state, &trim.inputs()),
         None,
         csv.as_ref(),
     )?;
     if args.vehicle.json {
-        say_json(&trim_report(&model, &trim), loads.as_ref())?;
+        say_json(&trim_report(model, &trim), loads.as_ref())?;
     } else {
-        table(&model, &trim);
+        table(model, &trim);
         if let Some(l) = &loads {
             loads_out::table(l);
         }
