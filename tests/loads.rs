@@ -24,12 +24,17 @@ fn model(overrides: &[&str]) -> MotorcycleModel {
     }
 }
 
-/// Mass (kg) and the acceleration of the centre of mass (m/s², ground axes) of each body, in
-/// a steady motion that is a rotation about the vertical at the yaw rate `r` (a = r ẑ × v).
-fn bodies(m: &MotorcycleModel, x: &[f64], u: &Inputs, r: f64) -> Vec<(BodyId, f64, Vector3<f64>)> {
+/// The model evaluated at `x` with `u`: its poses and velocities.
+fn evaluated(m: &MotorcycleModel, x: &[f64], u: &Inputs) -> ModelWorkspace {
     let mut ws = ModelWorkspace::new(m);
     let mut xdot = vec![0.0; m.layout.len()];
     m.f_reduced(&mut ws, x, u, &mut xdot).expect("evaluates");
+    ws
+}
+
+/// Mass (kg) and the acceleration of the centre of mass (m/s², ground axes) of each body, in
+/// a steady motion that is a rotation about the vertical at the yaw rate `r` (a = r ẑ × v).
+fn bodies(m: &MotorcycleModel, ws: &ModelWorkspace, r: f64) -> Vec<(BodyId, f64, Vector3<f64>)> {
     let tree = &m.tree.model;
     tree.body_ids()
         .map(|b| {
@@ -57,8 +62,8 @@ fn v(a: [f64; 3]) -> Vector3<f64> {
     Vector3::from(a)
 }
 
-/// The chain pull on the rear wheel (N, ground axes) at the loads' state.
-fn chain_on_wheel(m: &MotorcycleModel, x: &[f64], u: &Inputs, loads: &Loads) -> Vector3<f64> {
+/// The chain pull on the rear wheel (N, ground axes) at the state `x` evaluated in `ws`.
+fn chain_on_wheel(m: &MotorcycleModel, ws: &ModelWorkspace, x: &[f64], u: &Inputs) -> Vector3<f64> {
     let swingarm = m
         .layout
         .names()
@@ -66,11 +71,7 @@ fn chain_on_wheel(m: &MotorcycleModel, x: &[f64], u: &Inputs, loads: &Loads) -> 
         .position(|n| *n == "swingarm")
         .expect("a swingarm angle");
     let (along, _, _) = m.chain_run(x[swingarm]);
-    let _ = loads;
     // the rear frame's pitch and roll turn the run's direction into ground axes
-    let mut ws = ModelWorkspace::new(m);
-    let mut xdot = vec![0.0; m.layout.len()];
-    m.f_reduced(&mut ws, x, u, &mut xdot).expect("evaluates");
     ws.mb.body_pose(m.tree.rear_frame).transform_vector(&along)
         * (u.drive_torque / m.spec.drive.rear_sprocket_radius)
 }
@@ -85,7 +86,8 @@ fn check_free_bodies(
 ) -> Loads {
     let loads = m.loads(x, u).expect("loads");
     let t = &m.tree;
-    let all = bodies(m, x, u, yaw_rate);
+    let ws = evaluated(m, x, u);
+    let all = bodies(m, &ws, yaw_rate);
     let weight = t.model.total_mass() * m.spec.gravity;
     let front_tyre = v(loads.tyres[0].force);
     let rear_tyre = v(loads.tyres[1].force);
@@ -120,7 +122,7 @@ fn check_free_bodies(
             - front_tyre,
     );
     // rear: the wheel (with the chain's pull on its sprocket), the swingarm with it (and the shock)
-    let chain = chain_on_wheel(m, x, u, &loads);
+    let chain = chain_on_wheel(m, &ws, x, u);
     close(
         "rear axle",
         force("rear_spin"),

@@ -4,6 +4,7 @@
 //! the same serializations as its `--json`; `python/wobble/__init__.py` turns them into NumPy
 //! arrays, DataFrames and dicts. Every analysis runs with the GIL released.
 
+use std::io::Write;
 use std::path::PathBuf;
 
 use pyo3::create_exception;
@@ -80,6 +81,13 @@ fn on_pool<T: Send>(threads: Option<usize>, work: impl FnOnce() -> T + Send) -> 
 /// JSON text of a serializable result.
 fn json(value: &impl serde::Serialize) -> PyResult<String> {
     serde_json::to_string(value).map_err(|e| AnalysisError::new_err(e.to_string()))
+}
+
+/// The text a CSV writer of the library (the command line's own) writes.
+fn csv_text(write: impl FnOnce(&mut Vec<u8>) -> std::io::Result<()>) -> PyResult<String> {
+    let mut out = Vec::new();
+    write(&mut out).map_err(|e| AnalysisError::new_err(e.to_string()))?;
+    String::from_utf8(out).map_err(|e| AnalysisError::new_err(e.to_string()))
 }
 
 /// A vehicle file loaded with its overrides.
@@ -432,10 +440,15 @@ impl Eigen {
             .collect()
     }
 
-    /// The sweep as `wobble sweep --json` serializes it (points, branches, critical speeds,
-    /// failures).
-    fn json(&self) -> PyResult<String> {
-        json(&self.sweep)
+    /// The critical speeds as `wobble sweep --json` serializes them.
+    fn critical_speeds_json(&self) -> PyResult<String> {
+        json(&self.sweep.critical)
+    }
+
+    /// The name each tracked branch carries at most of its speeds (index = `branch`).
+    #[getter]
+    fn branches(&self) -> Vec<String> {
+        self.sweep.branches.iter().map(|b| b.to_string()).collect()
     }
 
     /// The CSV `wobble sweep --csv` writes for the same run, byte for byte.
@@ -444,11 +457,10 @@ impl Eigen {
             None => (String::new(), String::new()),
             Some(t) => ("turn,".to_string(), format!("{},", describe(Some(t)))),
         };
-        let mut out = format!("{head}{CSV_HEADER}\n").into_bytes();
-        self.sweep
-            .write_csv_rows(&lead, &mut out)
-            .map_err(|e| AnalysisError::new_err(e.to_string()))?;
-        String::from_utf8(out).map_err(|e| AnalysisError::new_err(e.to_string()))
+        csv_text(|out| {
+            writeln!(out, "{head}{CSV_HEADER}")?;
+            self.sweep.write_csv_rows(&lead, out)
+        })
     }
 }
 
@@ -505,10 +517,7 @@ impl Corner {
     fn csv(&self) -> PyResult<String> {
         let turns: Vec<&[wobble::analysis::cornering::SteadyTurn]> =
             self.families.iter().map(|f| &f.turns[..]).collect();
-        let mut out = Vec::new();
-        turn_table::write_csv(&turns, &mut out)
-            .map_err(|e| AnalysisError::new_err(e.to_string()))?;
-        String::from_utf8(out).map_err(|e| AnalysisError::new_err(e.to_string()))
+        csv_text(|out| turn_table::write_csv(&turns, out))
     }
 }
 
@@ -565,12 +574,7 @@ impl Simulation {
 
     /// The CSV `wobble simulate --out` writes for the same run, byte for byte.
     fn csv(&self) -> PyResult<String> {
-        let mut out = Vec::new();
-        self.run
-            .history
-            .write_csv(&mut out)
-            .map_err(|e| AnalysisError::new_err(e.to_string()))?;
-        String::from_utf8(out).map_err(|e| AnalysisError::new_err(e.to_string()))
+        csv_text(|out| self.run.history.write_csv(out))
     }
 }
 

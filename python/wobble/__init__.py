@@ -342,19 +342,16 @@ class Eigenvalues:
         text = self._native.steady_turn_json
         return None if text is None else json.loads(text)
 
-    def _json(self) -> Dict[str, Any]:
-        return json.loads(self._native.json())
-
     @property
     def critical_speeds(self) -> List[Dict[str, Any]]:
         """Where a tracked root's real part crosses zero: ``mode``, ``branch``, ``speed``
         (m/s), ``unstable_above``, ``frequency_hz``, ``refined``."""
-        return self._json()["critical_speeds"]
+        return json.loads(self._native.critical_speeds_json())
 
     @property
     def branches(self) -> List[str]:
         """The name each tracked branch carries at most of its speeds (index = ``branch``)."""
-        return self._json()["branches"]
+        return self._native.branches
 
     def columns(self) -> Dict[str, np.ndarray]:
         """The CSV's columns as arrays (``turn`` first for a sweep about a steady turn)."""

@@ -207,16 +207,26 @@ impl MotorcycleModel {
     /// The loads at the reduced state `x` with inputs `u` (module docs): the state of a trim,
     /// a steady turn or a sample of a simulation.
     pub fn loads(&self, x: &[f64], u: &Inputs) -> Result<Loads, ModelError> {
-        let mut ws = ModelWorkspace::new(self);
+        self.loads_in(&mut ModelWorkspace::new(self), x, u)
+    }
+
+    /// As [`MotorcycleModel::loads`], evaluating in `ws` (one per thread, reused over the
+    /// samples of a run).
+    pub fn loads_in(
+        &self,
+        ws: &mut ModelWorkspace,
+        x: &[f64],
+        u: &Inputs,
+    ) -> Result<Loads, ModelError> {
         let mut xdot = vec![0.0; self.layout.len()];
-        self.f_reduced(&mut ws, x, u, &mut xdot)?;
+        self.f_reduced(ws, x, u, &mut xdot)?;
         let m = &self.tree.model;
         let wrenches = joint_wrenches(m, &mut ws.mb).to_vec();
         let base = &wrenches[self.tree.rear_frame.index()];
         let base_residual = base.linear.amax().max(base.angular.amax());
 
         let frame = *ws.mb.body_pose(self.tree.rear_frame);
-        let shock = self.shock_load(&ws, &frame);
+        let shock = self.shock_load(ws, &frame);
         let mut joints = Vec::with_capacity(self.tree.joints.len());
         for j in &self.tree.joints {
             let pose = ws.mb.body_pose(j.body);

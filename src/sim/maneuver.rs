@@ -10,7 +10,7 @@ use super::integrate::{integrate, Flow, IntegrateError, Method};
 use super::path::Path;
 use super::vehicles::{OpenLoop, Rider, Riding};
 use crate::analysis::trim::{straight_trim, TrimError};
-use crate::model::{Inputs, Loads, ModelError, MotorcycleModel};
+use crate::model::{Inputs, Loads, ModelError, ModelWorkspace, MotorcycleModel};
 
 /// Time the pulse starts (s): the record shows the trim before it.
 pub const PULSE_START: f64 = 0.1;
@@ -190,6 +190,8 @@ pub(super) fn record_run<R: Rider>(
     let probe = Probe::of(model);
     let mut samples = Vec::new();
     let mut loads = Vec::new();
+    // the loads' own evaluation buffers, made only when the run records loads
+    let mut loads_ws = record.loads.then(|| ModelWorkspace::new(model));
     let mut fallen = None;
     let result = integrate(
         &mut sim,
@@ -203,8 +205,8 @@ pub(super) fn record_run<R: Rider>(
             let (inputs, speed, roll, path_error) = observe(t, xm, z);
             samples.push(probe.sample(t, xm, &inputs, path_error, (speed, roll)));
             super::watch::sampled();
-            if record.loads {
-                match model.loads(&model.reduced_from_full(xm), &inputs) {
+            if let Some(ws) = loads_ws.as_mut() {
+                match model.loads_in(ws, &model.reduced_from_full(xm), &inputs) {
                     Ok(l) => loads.push(l),
                     Err(e) => {
                         fallen = Some(format!("at t = {t:.3} s the loads failed: {e}"));
